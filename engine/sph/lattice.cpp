@@ -19,7 +19,7 @@ std::size_t fill_box(Particles& p, const MaterialModel& model, double s, const B
         p.z[i] = p.z0[i] = b.z0 + (k + 0.5) * s;
         p.vx[i] = p.vy[i] = p.vz[i] = 0;
         p.mass[i] = model.rho0 * s * s * s;
-        p.fixed[i] = p.z[i] < z_fixed;
+        p.fixed[i] = p.z[i] < z_fixed ? kFixAll : 0;
         p.top[i] = k == nz - 1;
         p.origin[i] = static_cast<std::int32_t>(i);
       }

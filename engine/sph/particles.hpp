@@ -9,12 +9,15 @@
 
 namespace erosion::sph {
 
+constexpr std::uint8_t kFixX = 1, kFixY = 2, kFixZ = 4, kFixAll = 7;
+
 struct Particles {
   std::vector<double> x, y, z;
   std::vector<double> vx, vy, vz;       // half-step velocities
   std::vector<double> ax, ay, az;       // accelerations
   std::vector<double> mass;
-  std::vector<std::uint8_t> fixed;      // 1: velocity prescribed (kept at its initial value: 0 for a held layer, v for a piston)
+  std::vector<std::uint8_t> fixed;      // per-axis mask (kFixX|kFixY|kFixZ): those velocity components are prescribed
+                                        // (kept at their value: 0 for a held layer, v for a piston)
   std::vector<std::uint8_t> top;        // 1: started in the surface layer (crater depth)
   std::vector<std::int32_t> origin;     // index at creation (outputs follow particles through re-sorts)
   std::vector<double> x0, y0, z0;       // creation position

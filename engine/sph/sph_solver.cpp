@@ -367,11 +367,10 @@ void SphSolver::advance_velocities(double k) {
 #pragma omp parallel for schedule(static) reduction(+ : w_av, w_as, w_con)
   for (std::size_t i = 0; i < n; ++i) {
     const double ox = p_.vx[i], oy = p_.vy[i], oz = p_.vz[i];
-    if (!p_.fixed[i]) {  // fixed particles keep their prescribed (initial) velocity
-      p_.vx[i] += k * p_.ax[i];
-      p_.vy[i] += k * p_.ay[i];
-      p_.vz[i] += k * p_.az[i];
-    }
+    const std::uint8_t f = p_.fixed[i];  // prescribed components keep their value
+    if (!(f & kFixX)) p_.vx[i] += k * p_.ax[i];
+    if (!(f & kFixY)) p_.vy[i] += k * p_.ay[i];
+    if (!(f & kFixZ)) p_.vz[i] += k * p_.az[i];
     // Work of each force over the kick, with the mean of the half-step
     // velocities (exactly the kinetic energy change of central difference).
     const double mv[3] = {0.5 * (ox + p_.vx[i]), 0.5 * (oy + p_.vy[i]), 0.5 * (oz + p_.vz[i])};

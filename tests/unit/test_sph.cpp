@@ -1,4 +1,4 @@
-// SPH kernel verification: linear fields, momentum, symmetry, wave speed.
+// SPH kernel verification: linear fields, momentum, symmetry, wave speed, shock, tension.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
@@ -115,7 +115,7 @@ TEST_CASE("Elastic wave travels at the longitudinal speed within 3 %", "[verific
   Particles& p = s.particles();
   const double v0 = 1.0;
   for (std::size_t i = 0; i < p.n_real; ++i)
-    if (p.x[i] < 3 * d) p.fixed[i] = 1;
+    if (p.x[i] < 3 * d) p.fixed[i] = kFixAll;
   s.initialize();
   const double c_theory = m.wave_speed(m.rho0);
   REQUIRE(c_theory == Approx(6240).epsilon(0.002));
@@ -179,7 +179,7 @@ TEST_CASE("Tensile instability: uniform under tension with the artificial stress
       p.mat.pressure[i] = -m.rho0 * m.eos.C0_m_s * m.eos.C0_m_s * 0.02;
       const bool edge = p.x[i] < 2 * d || p.x[i] > (N - 2) * d || p.y[i] < 2 * d || p.y[i] > (N - 2) * d ||
                         p.z[i] < 2 * d || p.z[i] > (N - 2) * d;
-      p.fixed[i] = edge;
+      p.fixed[i] = edge ? kFixAll : 0;
       state = state * 6364136223846793005ULL + 1442695040888963407ULL;
       if (!edge) {
         p.vx[i] = 0.5 * (((state >> 33) % 1000) / 500.0 - 1.0);
@@ -203,4 +203,82 @@ TEST_CASE("Tensile instability: uniform under tension with the artificial stress
   INFO("closest pair / spacing: with artificial stress " << with_remedy << ", without " << without);
   CHECK(with_remedy > 0.85);  // measured 0.899
   CHECK(without < 0.75);      // measured 0.705: pairs clump
+}
+
+namespace {
+
+struct ShockMeasurement {
+  double shock_speed = 0;      // between two stations [m/s]
+  double plateau_speed = 0;    // particle velocity behind the front at the far station [m/s]
+};
+
+// One-dimensional-strain plate impact: a piston (the first three layers,
+// moving at u_p from t = 0) drives a shock along a strengthless column whose
+// lateral velocity is held at zero (uniaxial strain). The shock arrival at a
+// station is where its mean velocity crosses u_p / 2.
+ShockMeasurement plate_impact(double u_p, double av_alpha) {
+  MaterialModel m = elastic_ti64();
+  m.G = 0;  // hydrodynamic: the Hugoniot is the EOS's
+  m.heating = false;
+  SphOptions o;
+  o.spacing = 1e-5;
+  o.artificial_stress = 0;
+  o.av_alpha = av_alpha;
+  SphSolver s(m, o);
+  const double d = o.spacing;
+  const int length = 90;
+  fill_box(s.particles(), m, d, {0, length * d, 0, 6 * d, 0, 6 * d});
+  Particles& p = s.particles();
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    p.fixed[i] = kFixY | kFixZ;
+    if (p.x[i] < 3 * d) {
+      p.fixed[i] = kFixAll;
+      p.vx[i] = u_p;
+    }
+  }
+  s.initialize();
+  const double stations[2] = {30.5 * d, 60.5 * d};
+  std::vector<std::size_t> members[2];
+  for (int k = 0; k < 2; ++k)
+    for (std::size_t i = 0; i < p.n_real; ++i)
+      if (std::fabs(p.x0[i] - stations[k]) < 0.1 * d) members[k].push_back(i);
+  const double us_theory = m.eos.C0_m_s + m.eos.S * u_p;
+  std::vector<double> times, speed[2];
+  while (s.time() < (stations[1] + 15 * d) / us_theory) {
+    REQUIRE(s.step().ok);
+    times.push_back(s.time());
+    for (int k = 0; k < 2; ++k) {
+      double sum = 0;
+      for (std::size_t i : members[k]) sum += p.vx[i];
+      speed[k].push_back(sum / members[k].size());
+    }
+  }
+  double arrival[2];
+  for (int k = 0; k < 2; ++k) {
+    arrival[k] = -1;
+    for (std::size_t q = 1; q < times.size() && arrival[k] < 0; ++q)
+      if (speed[k][q] >= 0.5 * u_p)
+        arrival[k] = times[q - 1] + (0.5 * u_p - speed[k][q - 1]) / (speed[k][q] - speed[k][q - 1]) *
+                                        (times[q] - times[q - 1]);
+    REQUIRE(arrival[k] > 0);
+  }
+  ShockMeasurement r;
+  r.shock_speed = (stations[1] - stations[0]) / (arrival[1] - arrival[0]);
+  r.plateau_speed = speed[1].back();
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("Plate impact: the shock travels at C0 + S u_p within 5 %", "[verification][sph]") {
+  // Measured (alpha = 1): -0.14 % at 200 m/s, -0.17 % at 500, -0.05 % at 1000;
+  // the plateau behind the front within 1.6 % of u_p (momentum jump condition).
+  const MaterialModel m = elastic_ti64();
+  for (double u_p : {200.0, 500.0, 1000.0}) {
+    const double us_theory = m.eos.C0_m_s + m.eos.S * u_p;
+    const ShockMeasurement r = plate_impact(u_p, 1.0);
+    INFO("u_p " << u_p << ": U_s " << r.shock_speed << " vs " << us_theory << ", plateau " << r.plateau_speed);
+    CHECK(r.shock_speed == Approx(us_theory).epsilon(0.05));
+    CHECK(r.plateau_speed == Approx(u_p).epsilon(0.03));
+  }
 }
