@@ -1,0 +1,255 @@
+#include "fe/fe_body.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "fe/hex8_kernel.hpp"
+
+namespace erosion::fe {
+
+namespace {
+
+constexpr int kFaceNodes[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
+// Largest face area of a hexahedron (half the cross product of the diagonals).
+double largest_face_area(const double* x, const double* y, const double* z) {
+  double best = 0;
+  for (const auto& f : kFaceNodes) {
+    const double d1[3] = {x[f[2]] - x[f[0]], y[f[2]] - y[f[0]], z[f[2]] - z[f[0]]};
+    const double d2[3] = {x[f[3]] - x[f[1]], y[f[3]] - y[f[1]], z[f[3]] - z[f[1]]};
+    const double c[3] = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2], d1[0] * d2[1] - d1[1] * d2[0]};
+    best = std::max(best, 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]));
+  }
+  return best;
+}
+
+}  // namespace
+
+FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mesh)
+    : model_(model), opt_(options), mesh_(std::move(mesh)) {
+  const std::size_t n = mesh_.nodes(), E = mesh_.elements();
+  x = mesh_.x;
+  y = mesh_.y;
+  z = mesh_.z;
+  for (auto* v : {&vx, &vy, &vz, &mass, &fext_x, &fext_y, &fext_z, &fcon_x, &fcon_y, &fcon_z, &fint_x_, &fint_y_,
+                  &fint_z_})
+    v->assign(n, 0.0);
+  fixed.assign(n, 0);
+  for (std::size_t a = 0; a < n; ++a)
+    if (mesh_.on_symmetry_plane[a]) fixed[a] = kNodeFixY;
+  mat.reset(E, model_);
+  alive.assign(E, 1);
+  element_mass.assign(E, 0.0);
+  corner_force_.assign(24 * E, 0.0);
+  hg_power_.assign(E, 0.0);
+  q_power_.assign(E, 0.0);
+  live_elements.assign(n, 0);
+  double dt = 1e300;
+  for (std::size_t e = 0; e < E; ++e) {
+    double ex[8], ey[8], ez[8], gx[8], gy[8], gz[8];
+    for (int a = 0; a < 8; ++a) {
+      const std::int32_t k = mesh_.conn[8 * e + a];
+      ex[a] = x[k]; ey[a] = y[k]; ez[a] = z[k];
+    }
+    const double V = hex_volume_gradient(ex, ey, ez, gx, gy, gz);
+    element_mass[e] = model_.rho0 * V;
+    for (int a = 0; a < 8; ++a) {
+      mass[mesh_.conn[8 * e + a]] += 0.125 * element_mass[e];
+      ++live_elements[mesh_.conn[8 * e + a]];
+    }
+    dt = std::min(dt, V / largest_face_area(ex, ey, ez) / model_.wave_speed(model_.rho0));
+  }
+  stable_dt_ = opt_.cfl * dt;
+  // Node -> corners (CSR), for a race-free gather of the corner forces.
+  node_start_.assign(n + 1, 0);
+  for (std::int32_t k : mesh_.conn) ++node_start_[k + 1];
+  for (std::size_t a = 0; a < n; ++a) node_start_[a + 1] += node_start_[a];
+  node_corner_.resize(mesh_.conn.size());
+  std::vector<std::int32_t> fill(node_start_.begin(), node_start_.end() - 1);
+  for (std::size_t c = 0; c < mesh_.conn.size(); ++c) node_corner_[fill[mesh_.conn[c]]++] = static_cast<std::int32_t>(c);
+  // Dampers: a quarter of each boundary face's area to each of its nodes.
+  damp_c_.assign(3 * n, 0.0);
+  fdamp_.assign(3 * n, 0.0);
+  if (opt_.dampers) {
+    const double cp = model_.wave_speed(model_.rho0), cs = std::sqrt(model_.G / model_.rho0);
+    for (std::size_t f = 0; f < mesh_.boundary_faces.size(); ++f) {
+      const double q = 0.25 * mesh_.boundary_face_area[f] * model_.rho0;
+      const int axis = mesh_.boundary_face_axis[f];
+      for (std::int32_t k : mesh_.boundary_faces[f])
+        for (int d = 0; d < 3; ++d) damp_c_[3 * k + d] += q * (d == axis ? cp : cs);
+    }
+  }
+}
+
+bool FeBody::compute_forces(double dt, double time) {
+  const std::size_t E = elements(), n = nodes();
+  const double hg = opt_.hourglass, q1 = opt_.bulk_q1, q2 = opt_.bulk_q2, min_ratio = opt_.min_volume_ratio;
+  const std::int32_t* conn = mesh_.conn.data();
+  double best_dt = 1e300;
+  long bad = -1;
+  double bad_ratio = 0;
+  int erode_count = 0;
+#pragma omp parallel for schedule(static) reduction(min : best_dt) reduction(+ : erode_count)
+  for (std::size_t e = 0; e < E; ++e) {
+    if (!alive[e]) continue;
+    double ex[8], ey[8], ez[8], ux[8], uy[8], uz[8], gx[8], gy[8], gz[8];
+    for (int a = 0; a < 8; ++a) {
+      const std::int32_t k = conn[8 * e + a];
+      ex[a] = x[k]; ey[a] = y[k]; ez[a] = z[k];
+      ux[a] = vx[k]; uy[a] = vy[k]; uz[a] = vz[k];
+    }
+    const double V = hex_volume_gradient(ex, ey, ez, gx, gy, gz);
+    const double V0 = element_mass[e] / model_.rho0;
+    if (!(V > min_ratio * V0)) {
+#pragma omp critical(fe_bad_element)
+      if (bad < 0 || static_cast<long>(e) < bad) { bad = static_cast<long>(e); bad_ratio = V / V0; }
+      continue;
+    }
+    const double inv_v = 1.0 / V;
+    double L[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    for (int a = 0; a < 8; ++a) {
+      const double bx = gx[a] * inv_v, by = gy[a] * inv_v, bz = gz[a] * inv_v;
+      L[0] += ux[a] * bx; L[1] += ux[a] * by; L[2] += ux[a] * bz;
+      L[3] += uy[a] * bx; L[4] += uy[a] * by; L[5] += uy[a] * bz;
+      L[6] += uz[a] * bx; L[7] += uz[a] * by; L[8] += uz[a] * bz;
+    }
+    if (dt > 0) update_material_point(model_, mat, e, L, dt, element_mass[e] * inv_v);
+    if (mat.failed[e]) ++erode_count;
+    const double rho = mat.density[e], c = model_.wave_speed(rho);
+    const double trD = L[0] + L[4] + L[8];
+    const double ell = std::cbrt(V);
+    const double q = trD < 0 ? rho * ell * (q1 * ell * trD * trD - q2 * c * trD) : 0.0;
+    const double pq = mat.pressure[e] + q;
+    const double sxx = mat.sxx[e] - pq, syy = mat.syy[e] - pq, szz = mat.szz[e] - pq;
+    const double sxy = mat.sxy[e], syz = mat.syz[e], szx = mat.szx[e];
+    double* f = &corner_force_[24 * e];
+    for (int a = 0; a < 8; ++a) {  // f_a = -sigma dV/dx_a
+      f[3 * a] = -(sxx * gx[a] + sxy * gy[a] + szx * gz[a]);
+      f[3 * a + 1] = -(sxy * gx[a] + syy * gy[a] + syz * gz[a]);
+      f[3 * a + 2] = -(szx * gx[a] + syz * gy[a] + szz * gz[a]);
+    }
+    // Viscous hourglass control: the hourglass modes of the velocity,
+    // orthogonal to the linear field (gamma = Gamma - (Gamma . x) b), resisted
+    // with a force proportional to rho c V^(2/3).
+    const double coef = 0.25 * hg * rho * c * ell * ell;
+    double power = 0;
+    for (int m = 0; m < 4; ++m) {
+      const double* G = kHourglassBase[m];
+      double hx = 0, hy = 0, hz = 0;
+      for (int a = 0; a < 8; ++a) { hx += G[a] * ex[a]; hy += G[a] * ey[a]; hz += G[a] * ez[a]; }
+      double gam[8], qx = 0, qy = 0, qz = 0;
+      for (int a = 0; a < 8; ++a) {
+        gam[a] = G[a] - (hx * gx[a] + hy * gy[a] + hz * gz[a]) * inv_v;
+        qx += gam[a] * ux[a]; qy += gam[a] * uy[a]; qz += gam[a] * uz[a];
+      }
+      for (int a = 0; a < 8; ++a) {
+        f[3 * a] -= coef * gam[a] * qx;
+        f[3 * a + 1] -= coef * gam[a] * qy;
+        f[3 * a + 2] -= coef * gam[a] * qz;
+      }
+      power += coef * (qx * qx + qy * qy + qz * qz);
+    }
+    hg_power_[e] = power;
+    q_power_[e] = -q * V * trD;
+    // Element step: V / largest face area over the speed, with the bulk viscosity's share.
+    const double lc = V / largest_face_area(ex, ey, ez);
+    const double Q = trD < 0 ? q1 * lc * -trD + q2 * c : 0.0;
+    best_dt = std::min(best_dt, lc / (Q + std::sqrt(Q * Q + c * c)));
+  }
+  if (bad >= 0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "element %ld %s (V/V0 = %.3g) at t = %.4g s", bad,
+                  bad_ratio <= 0 ? "inverted" : "collapsed", bad_ratio, time);
+    why_ = buf;
+    return false;
+  }
+  if (erode_count > 0)
+    for (std::size_t e = 0; e < E; ++e)
+      if (alive[e] && mat.failed[e]) {  // failed: removed, its mass counted as lost
+        alive[e] = 0;
+        std::fill(&corner_force_[24 * e], &corner_force_[24 * e] + 24, 0.0);
+        hg_power_[e] = q_power_[e] = 0;
+        energy_.eroded += element_mass[e] * mat.energy[e];
+        eroded_mass_ += element_mass[e];
+        for (int a = 0; a < 8; ++a) --live_elements[conn[8 * e + a]];
+      }
+  double hg_sum = 0, q_sum = 0;
+#pragma omp parallel for schedule(static) reduction(+ : hg_sum, q_sum)
+  for (std::size_t e = 0; e < E; ++e) { hg_sum += hg_power_[e]; q_sum += q_power_[e]; }
+  energy_.hourglass += hg_sum * dt;
+  energy_.viscous += q_sum * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    double fx = 0, fy = 0, fz = 0;
+    for (std::int32_t c = node_start_[a]; c < node_start_[a + 1]; ++c) {
+      const double* f = &corner_force_[3 * node_corner_[c]];
+      fx += f[0]; fy += f[1]; fz += f[2];
+    }
+    fint_x_[a] = fx; fint_y_[a] = fy; fint_z_[a] = fz;
+    fdamp_[3 * a] = -damp_c_[3 * a] * vx[a];
+    fdamp_[3 * a + 1] = -damp_c_[3 * a + 1] * vy[a];
+    fdamp_[3 * a + 2] = -damp_c_[3 * a + 2] * vz[a];
+  }
+  stable_dt_ = opt_.cfl * best_dt;
+  return true;
+}
+
+void FeBody::kick(double k) {
+  const std::size_t n = nodes();
+  double w_damp = 0, w_con = 0;
+#pragma omp parallel for schedule(static) reduction(+ : w_damp, w_con)
+  for (std::size_t a = 0; a < n; ++a) {
+    const double* fd = &fdamp_[3 * a];
+    const double F[3] = {fint_x_[a] + fd[0] + fext_x[a] + fcon_x[a], fint_y_[a] + fd[1] + fext_y[a] + fcon_y[a],
+                         fint_z_[a] + fd[2] + fext_z[a] + fcon_z[a]};
+    double* v[3] = {&vx[a], &vy[a], &vz[a]};
+    const double inv_m = mass[a] > 0 ? 1.0 / mass[a] : 0.0;
+    double mean[3];
+    for (int d = 0; d < 3; ++d) {
+      const double old = *v[d];
+      if (!(fixed[a] & (1u << d))) *v[d] += k * F[d] * inv_m;
+      mean[d] = 0.5 * (old + *v[d]);
+    }
+    w_damp += k * (fd[0] * mean[0] + fd[1] * mean[1] + fd[2] * mean[2]);
+    w_con += k * (fcon_x[a] * mean[0] + fcon_y[a] * mean[1] + fcon_z[a] * mean[2]);
+    fext_x[a] = fext_y[a] = fext_z[a] = 0;
+    fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
+  }
+  energy_.boundary -= w_damp;
+  energy_.contact_work += w_con;
+}
+
+void FeBody::drift(double dt) {
+  const std::size_t n = nodes();
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    x[a] += dt * vx[a];
+    y[a] += dt * vy[a];
+    z[a] += dt * vz[a];
+  }
+}
+
+double FeBody::kinetic_energy() const {
+  double k = 0;
+  for (std::size_t a = 0; a < nodes(); ++a) k += 0.5 * mass[a] * (vx[a] * vx[a] + vy[a] * vy[a] + vz[a] * vz[a]);
+  return k;
+}
+
+double FeBody::internal_energy() const {
+  double u = 0;
+  for (std::size_t e = 0; e < elements(); ++e)
+    if (alive[e]) u += element_mass[e] * mat.energy[e];
+  return u;
+}
+
+void FeBody::momentum(double out[3]) const {
+  out[0] = out[1] = out[2] = 0;
+  for (std::size_t a = 0; a < nodes(); ++a) {
+    out[0] += mass[a] * vx[a];
+    out[1] += mass[a] * vy[a];
+    out[2] += mass[a] * vz[a];
+  }
+}
+
+}  // namespace erosion::fe

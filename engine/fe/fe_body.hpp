@@ -1,0 +1,88 @@
+#pragma once
+// A hex8 finite-element body for the explicit central-difference loop:
+// one-point elements with the uniform-strain gradient (hex8_kernel.hpp),
+// Flanagan-Belytschko viscous hourglass control, linear + quadratic bulk
+// viscosity, lumped masses, the shared material point update, element
+// erosion at failure, a distortion guard, and viscous dampers on the outer
+// faces (Lysmer & Kuhlemeyer 1969: normal rho c_p v_n, tangential rho c_s v_t
+// per unit area). It knows nothing of SPH or spheres: external forces
+// (contact, ties) are added to fext by whoever owns them.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fe/hex_mesh.hpp"
+#include "materials/material_model.hpp"
+
+namespace erosion::fe {
+
+struct FeOptions {
+  double hourglass = 0.1;          // viscous hourglass coefficient (LS-DYNA's QH)
+  double bulk_q1 = 1.5, bulk_q2 = 0.06;  // quadratic and linear bulk viscosity
+  double cfl = 0.6;                // time-step safety factor on the element step
+  double min_volume_ratio = 0.02;  // V / V0 below this: collapsing element (unstable)
+  bool dampers = true;             // viscous dampers on the mesh's boundary faces
+};
+
+constexpr std::uint8_t kNodeFixX = 1, kNodeFixY = 2, kNodeFixZ = 4;
+
+struct FeEnergy {
+  double kinetic = 0, internal = 0;
+  double hourglass = 0;    // dissipated by hourglass control (cumulative)
+  double viscous = 0;      // dissipated by bulk viscosity (cumulative)
+  double boundary = 0;     // absorbed by the dampers (cumulative)
+  double eroded = 0;       // internal energy of eroded elements (cumulative)
+  double contact_work = 0; // work done on the nodes by fcontact (cumulative)
+};
+
+class FeBody {
+ public:
+  FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mesh);
+
+  const HexMesh& mesh() const { return mesh_; }
+  std::size_t nodes() const { return mesh_.nodes(); }
+  std::size_t elements() const { return mesh_.elements(); }
+
+  // Node state (structure-of-arrays), half-step velocities.
+  std::vector<double> x, y, z, vx, vy, vz;
+  std::vector<double> mass;                     // lumped: elements + whatever is added (tied particles)
+  std::vector<double> fext_x, fext_y, fext_z;   // external forces of this step (cleared by kick)
+  std::vector<double> fcon_x, fcon_y, fcon_z;   // contact forces of this step (cleared by kick)
+  std::vector<std::uint8_t> fixed;              // per-axis mask of prescribed velocity components
+  std::vector<std::int32_t> live_elements;      // per node: elements not eroded that use it
+  MaterialPoints mat;                           // one per element
+  std::vector<std::uint8_t> alive;              // per element: 0 once eroded
+  std::vector<double> element_mass;
+
+  // Element forces at the current positions and half-step velocities (also
+  // updates the material), then dampers. Returns false on distortion, with why().
+  bool compute_forces(double dt, double time);
+  // v += k (f_int + f_damp + f_ext + f_contact) / m; clears f_ext and f_contact.
+  void kick(double k);
+  void drift(double dt);
+  double stable_dt() const { return stable_dt_; }  // from the last compute_forces (cfl applied)
+  const FeEnergy& energy() const { return energy_; }
+  double kinetic_energy() const;
+  double internal_energy() const;
+  double eroded_mass() const { return eroded_mass_; }
+  const std::string& why() const { return why_; }
+  double hourglass_energy() const { return energy_.hourglass; }
+  void momentum(double out[3]) const;
+
+ private:
+  MaterialModel model_;
+  FeOptions opt_;
+  HexMesh mesh_;
+  std::vector<double> corner_force_;            // 24 per element
+  std::vector<double> fint_x_, fint_y_, fint_z_;
+  std::vector<double> damp_c_;                  // 3 per node: damping coefficient per axis [N s/m]
+  std::vector<double> fdamp_;                   // 3 per node
+  std::vector<std::int32_t> node_start_, node_corner_;  // node -> (element * 8 + corner)
+  std::vector<double> hg_power_, q_power_;      // per element, this step
+  double stable_dt_ = 0;
+  double eroded_mass_ = 0;
+  FeEnergy energy_;
+  std::string why_;
+};
+
+}  // namespace erosion::fe

@@ -1,0 +1,239 @@
+// Hex8 finite-element verification: patch test, wave speed, absorbing faces.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "fe/fe_body.hpp"
+#include "fe/hex8_kernel.hpp"
+#include "io/material_json.hpp"
+
+using namespace erosion;
+using namespace erosion::fe;
+
+namespace {
+
+MaterialModel elastic_ti64() {
+  MaterialModel model =
+      MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v-elastic.json"));
+  model.failure = false;
+  model.heating = false;
+  return model;
+}
+
+// A column of elements along z: [-w, w] x [0, w] x [-length, 0], size e.
+HexMesh column(double e, int cells, bool absorbing_bottom) {
+  GradedBlockSpec s;
+  s.half_width = s.fine_half_width = 0.5 * e;
+  s.depth = s.fine_depth = cells * e;
+  s.fine_size = e;
+  s.growth = 1.0;
+  s.half_model = true;
+  s.absorbing_sides = false;
+  s.absorbing_bottom = absorbing_bottom;
+  return build_graded_block(s);
+}
+
+// Central-difference loop over an FE body; `drive(t)` prescribes what it must
+// after each kick, `observe(t)` reads the state after each step.
+template <class Drive, class Observe>
+void run(FeBody& b, double t_end, Drive drive, Observe observe) {
+  double t = 0, dt = b.stable_dt(), dt_prev = dt;
+  b.compute_forces(0.0, 0.0);
+  bool first = true;
+  while (t < t_end) {
+    b.kick(first ? 0.5 * dt : 0.5 * (dt_prev + dt));
+    first = false;
+    drive(t + 0.5 * dt);
+    b.drift(dt);
+    t += dt;
+    REQUIRE(b.compute_forces(dt, t));
+    observe(t);
+    dt_prev = dt;
+    dt = b.stable_dt();
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Patch test: a linear velocity field gives the same strain in every element of a distorted mesh",
+          "[verification][fe]") {
+  const MaterialModel m = elastic_ti64();
+  GradedBlockSpec s;
+  s.half_width = 4e-4;
+  s.depth = 4e-4;
+  s.fine_half_width = 1e-4;
+  s.fine_depth = 1e-4;
+  s.fine_size = 2.5e-5;
+  s.growth = 1.4;
+  s.half_model = false;
+  HexMesh mesh = build_graded_block(s);
+  // Distort the interior nodes randomly by up to 20 % of the fine size.
+  std::uint64_t state = 11;
+  auto rnd = [&] { state = state * 6364136223846793005ULL + 1442695040888963407ULL; return ((state >> 33) % 2001) / 1000.0 - 1.0; };
+  for (std::size_t a = 0; a < mesh.nodes(); ++a) {
+    const bool outer = std::fabs(std::fabs(mesh.x[a]) - 4e-4) < 1e-12 || std::fabs(std::fabs(mesh.y[a]) - 4e-4) < 1e-12 ||
+                       std::fabs(mesh.z[a] + 4e-4) < 1e-12 || mesh.z[a] == 0.0;
+    const double dx = rnd(), dy = rnd(), dz = rnd();
+    if (outer) continue;
+    mesh.x[a] += 0.2 * 2.5e-5 * dx;
+    mesh.y[a] += 0.2 * 2.5e-5 * dy;
+    mesh.z[a] += 0.2 * 2.5e-5 * dz;
+  }
+  FeOptions o;
+  o.dampers = false;
+  FeBody b(m, o, mesh);
+  const double G[9] = {10, -3, 2, 4, -7, 1, 0.5, 6, 3};  // 1/s
+  for (std::size_t a = 0; a < b.nodes(); ++a) {
+    b.vx[a] = G[0] * b.x[a] + G[1] * b.y[a] + G[2] * b.z[a];
+    b.vy[a] = G[3] * b.x[a] + G[4] * b.y[a] + G[5] * b.z[a];
+    b.vz[a] = G[6] * b.x[a] + G[7] * b.y[a] + G[8] * b.z[a];
+  }
+  REQUIRE(b.compute_forces(1e-6, 0.0));  // strain 1e-5: stress far above the round-off of rho = m / V
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t e = 0; e < b.elements(); ++e)
+    for (double v : {b.mat.sxx[e], b.mat.syy[e], b.mat.sxy[e], b.mat.szx[e], b.mat.pressure[e]}) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  // Every element sees the same strain increment: the stresses agree to round-off.
+  double spread = 0;
+  for (std::size_t e = 1; e < b.elements(); ++e)
+    spread = std::max({spread, std::fabs(b.mat.sxx[e] - b.mat.sxx[0]), std::fabs(b.mat.sxy[e] - b.mat.sxy[0]),
+                       std::fabs(b.mat.pressure[e] - b.mat.pressure[0])});
+  const double scale = std::max(std::fabs(lo), std::fabs(hi));
+  INFO("stress scale " << scale << " Pa, spread " << spread << " Pa");
+  REQUIRE(scale > 0);
+  CHECK(spread < 1e-9 * scale);
+}
+
+TEST_CASE("Patch test: a uniform stress gives no force at interior nodes of a distorted mesh", "[verification][fe]") {
+  // Sum over elements of dV/dx_a is the derivative of the total volume: zero
+  // for an interior node, whatever the shapes.
+  std::uint64_t state = 5;
+  auto rnd = [&] { state = state * 6364136223846793005ULL + 1442695040888963407ULL; return ((state >> 33) % 2001) / 1000.0 - 1.0; };
+  GradedBlockSpec s;
+  s.half_width = s.fine_half_width = 1e-4;
+  s.depth = s.fine_depth = 2e-4;
+  s.fine_size = 2.5e-5;
+  s.half_model = false;
+  HexMesh mesh = build_graded_block(s);
+  for (std::size_t a = 0; a < mesh.nodes(); ++a) {
+    mesh.x[a] += 5e-6 * rnd();
+    mesh.y[a] += 5e-6 * rnd();
+    mesh.z[a] += 5e-6 * rnd();
+  }
+  std::vector<double> gsum(3 * mesh.nodes(), 0.0);
+  double total = 0;
+  for (std::size_t e = 0; e < mesh.elements(); ++e) {
+    double x[8], y[8], z[8], gx[8], gy[8], gz[8];
+    for (int a = 0; a < 8; ++a) {
+      const int k = mesh.conn[8 * e + a];
+      x[a] = mesh.x[k]; y[a] = mesh.y[k]; z[a] = mesh.z[k];
+    }
+    total += hex_volume_gradient(x, y, z, gx, gy, gz);
+    for (int a = 0; a < 8; ++a) {
+      const int k = mesh.conn[8 * e + a];
+      gsum[3 * k] += gx[a]; gsum[3 * k + 1] += gy[a]; gsum[3 * k + 2] += gz[a];
+    }
+  }
+  // The volumes of the distorted elements fill the distorted block exactly.
+  double worst = 0;
+  std::size_t interior = 0;
+  for (std::size_t a = 0; a < mesh.nodes(); ++a) {
+    int count = 0;
+    for (std::int32_t k : mesh.conn) count += k == static_cast<std::int32_t>(a);
+    if (count < 8) continue;
+    ++interior;
+    for (int d = 0; d < 3; ++d) worst = std::max(worst, std::fabs(gsum[3 * a + d]));
+  }
+  const double face = 2.5e-5 * 2.5e-5;  // one element's dV/dx is ~ a face area
+  REQUIRE(interior > 50);
+  CHECK(worst < 1e-12 * face);
+  CHECK(total > 0);
+}
+
+TEST_CASE("Elastic wave travels along an FE bar at the 1-D strain speed within 2 %", "[verification][fe]") {
+  const MaterialModel m = elastic_ti64();
+  const double e = 1e-5;
+  const int cells = 80;
+  FeOptions o;
+  FeBody b(m, o, column(e, cells, false));
+  for (std::size_t a = 0; a < b.nodes(); ++a) b.fixed[a] = kNodeFixX | kNodeFixY;  // uniaxial strain
+  const double c = m.wave_speed(m.rho0), v0 = 1.0, ramp = 10 * e / c;
+  std::vector<std::size_t> top;
+  for (std::size_t a = 0; a < b.nodes(); ++a)
+    if (b.z[a] == 0.0) { top.push_back(a); b.fixed[a] = kNodeFixX | kNodeFixY | kNodeFixZ; }
+  const double stations[2] = {-20 * e, -60 * e};
+  std::vector<std::size_t> members[2];
+  for (int k = 0; k < 2; ++k)
+    for (std::size_t a = 0; a < b.nodes(); ++a)
+      if (std::fabs(b.z[a] - stations[k]) < 0.1 * e) members[k].push_back(a);
+  std::vector<double> times, speed[2];
+  run(b, 75 * e / c,
+      [&](double t) { for (std::size_t a : top) b.vz[a] = -v0 * std::min(1.0, t / ramp); },
+      [&](double t) {
+        times.push_back(t);
+        for (int k = 0; k < 2; ++k) {
+          double sum = 0;
+          for (std::size_t a : members[k]) sum += -b.vz[a];
+          speed[k].push_back(sum / members[k].size());
+        }
+      });
+  double arrival[2];
+  for (int k = 0; k < 2; ++k) {
+    arrival[k] = -1;
+    for (std::size_t q = 1; q < times.size() && arrival[k] < 0; ++q)
+      if (speed[k][q] >= 0.5 * v0)
+        arrival[k] = times[q - 1] + (0.5 * v0 - speed[k][q - 1]) / (speed[k][q] - speed[k][q - 1]) * (times[q] - times[q - 1]);
+    REQUIRE(arrival[k] > 0);
+  }
+  const double measured = (stations[0] - stations[1]) / (arrival[1] - arrival[0]);
+  INFO("measured " << measured << " m/s, theory " << c);
+  CHECK(measured == Approx(c).epsilon(0.02));
+}
+
+namespace {
+
+// A sin^2 velocity pulse (P: along the column, S: across it) driven in at the
+// top of a column; returns the column's energy after the pulse has met the
+// bottom face over the energy it held on the way down.
+double reflected_energy_fraction(bool shear, bool absorbing) {
+  const MaterialModel m = elastic_ti64();
+  const double e = 1e-5;
+  const int cells = 120;
+  FeOptions o;
+  o.bulk_q1 = o.bulk_q2 = 0;  // no shock here: the pulse's energy stays in the column unless the face takes it
+  FeBody b(m, o, column(e, cells, absorbing));
+  const std::uint8_t free_axis = shear ? kNodeFixX : kNodeFixZ;
+  for (std::size_t a = 0; a < b.nodes(); ++a) b.fixed[a] = (kNodeFixX | kNodeFixY | kNodeFixZ) & ~free_axis;
+  std::vector<std::size_t> top;
+  for (std::size_t a = 0; a < b.nodes(); ++a)
+    if (b.z[a] == 0.0) { top.push_back(a); b.fixed[a] = kNodeFixX | kNodeFixY | kNodeFixZ; }
+  const double c = shear ? std::sqrt(m.G / m.rho0) : m.wave_speed(m.rho0);
+  const double duration = 20 * e / c, travel = cells * e / c;
+  double e_in = 0, e_out = 0;
+  run(b, 2.2 * travel,
+      [&](double t) {
+        const double s = t < duration ? std::sin(M_PI * t / duration) : 0.0;
+        for (std::size_t a : top) (shear ? b.vx[a] : b.vz[a]) = -1.0 * s * s;
+      },
+      [&](double t) {
+        const double energy = b.kinetic_energy() + b.internal_energy();
+        if (t < 0.6 * travel) e_in = energy;  // the pulse is wholly inside, before the bottom
+        e_out = energy;                       // last: long after it met the bottom, before it is back at the top
+      });
+  return e_out / e_in;
+}
+
+}  // namespace
+
+TEST_CASE("Absorbing face: plane P and S pulses reflect less than 5 % of their energy", "[verification][fe]") {
+  const double p_damped = reflected_energy_fraction(false, true), p_free = reflected_energy_fraction(false, false);
+  const double s_damped = reflected_energy_fraction(true, true), s_free = reflected_energy_fraction(true, false);
+  INFO("P: damped " << p_damped << ", free " << p_free << "; S: damped " << s_damped << ", free " << s_free);
+  CHECK(p_damped < 0.05);
+  CHECK(s_damped < 0.05);
+  CHECK(p_free > 0.9);  // a free (undamped) face gives it back
+  CHECK(s_free > 0.9);
+}
