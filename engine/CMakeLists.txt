@@ -14,9 +14,10 @@ add_library(erosion_engine
   sph/neighbour_list.cpp
   sph/sph_solver.cpp
   sph/lattice.cpp
-  scene/sph_impact.cpp
+  scene/discrete_impacts.cpp
   fe/hex_mesh.cpp
   fe/fe_body.cpp
+  coupling/tied_fe_body.cpp
 )
 target_include_directories(erosion_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(erosion_engine

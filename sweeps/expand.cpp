@@ -42,13 +42,19 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
                        {"lip_fraction_alpha", s.model.ode.lip_fraction_alpha},
                        {"failure_triaxiality", s.model.ode.failure_triaxiality},
                        {"relative_tolerance", s.model.ode.relative_tolerance}};
-  if (s.model.tier == Tier::sph) {
+  if (is_discrete(s.model.tier)) {
     const SphParams& q = s.model.sph;
     model["params"] = {{"spacing_m", q.spacing_m}, {"block_half_width_m", q.block_half_width_m},
                        {"block_depth_m", q.block_depth_m}, {"half_model", q.half_model}, {"cfl", q.cfl},
                        {"smoothing_ratio", q.smoothing_ratio}, {"artificial_stress", q.artificial_stress},
                        {"av_alpha", q.av_alpha}, {"av_beta", q.av_beta}, {"end_time_factor", q.end_time_factor},
                        {"heating", q.heating}, {"failure", q.failure}};
+    if (s.model.tier != Tier::sph) {
+      const FeParams& f = s.model.fe;
+      model["params"].update({{"zone_half_width_m", f.zone_half_width_m}, {"zone_depth_m", f.zone_depth_m},
+                              {"growth_ratio", f.growth_ratio}, {"absorbing", f.absorbing},
+                              {"hourglass", f.hourglass}, {"bulk_q1", f.bulk_q1}, {"bulk_q2", f.bulk_q2}});
+    }
   }
   json impacts = {{"count", s.impacts.count},
                   {"pattern", s.impacts.pattern == ImpactPattern::same_point ? "same-point" : "footprint"}};

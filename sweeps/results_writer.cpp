@@ -27,6 +27,8 @@ const char* mass_loss_measure(Tier t) {
     case Tier::bitter: return "Bitter (1963) deformation + cutting volume x target density";
     case Tier::ode: return "Hutchings (1981) critical-strain removal of the ODE tier's displaced volume";
     case Tier::sph: return "failed mass (Johnson-Cook damage D >= 1) of the SPH target";
+    case Tier::fe: return "mass of the hex8 elements eroded at Johnson-Cook damage D >= 1";
+    case Tier::sph_fe: return "failed SPH mass + eroded hex8 element mass (Johnson-Cook damage D >= 1)";
   }
   return "";
 }

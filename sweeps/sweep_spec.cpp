@@ -95,9 +95,9 @@ ImpactSpec parse_impacts(JsonObjectReader& root) {
 ModelSpec parse_model(JsonObjectReader& root) {
   auto mo = root.object("model");
   ModelSpec out;
-  const std::string tier = mo.one_of("tier", {"finnie", "bitter", "ode", "sph"});
+  const std::string tier = mo.one_of("tier", {"finnie", "bitter", "ode", "sph", "fe", "sph-fe"});
   tier_from_name(tier, out.tier);
-  if (out.tier == Tier::sph) {
+  if (is_discrete(out.tier)) {
     auto p = mo.object("params");
     SphParams& q = out.sph;
     q.spacing_m = p.positive("spacing_m");
@@ -107,9 +107,29 @@ ModelSpec parse_model(JsonObjectReader& root) {
       throw InputError(p.pointer("block_half_width_m"), "must be at least 4 x spacing_m");
     if (q.block_depth_m < 6 * q.spacing_m)
       throw InputError(p.pointer("block_depth_m"), "must be at least 6 x spacing_m (two held layers below the impact)");
-    const double count = 2.0 * q.block_half_width_m * 2.0 * q.block_half_width_m * q.block_depth_m /
-                         (q.spacing_m * q.spacing_m * q.spacing_m);
-    if (count > 5e7) throw InputError(p.pointer("spacing_m"), "gives more than 5e7 particles in the block");
+    if (out.tier == Tier::sph) {
+      const double count = 2.0 * q.block_half_width_m * 2.0 * q.block_half_width_m * q.block_depth_m /
+                           (q.spacing_m * q.spacing_m * q.spacing_m);
+      if (count > 5e7) throw InputError(p.pointer("spacing_m"), "gives more than 5e7 particles in the block");
+    } else {
+      FeParams& f = out.fe;
+      f.zone_half_width_m = p.positive("zone_half_width_m");
+      f.zone_depth_m = p.positive("zone_depth_m");
+      if (f.zone_half_width_m > q.block_half_width_m)
+        throw InputError(p.pointer("zone_half_width_m"), "must not exceed block_half_width_m");
+      if (f.zone_depth_m > q.block_depth_m) throw InputError(p.pointer("zone_depth_m"), "must not exceed block_depth_m");
+      if (f.zone_half_width_m < 3 * q.spacing_m)
+        throw InputError(p.pointer("zone_half_width_m"), "must be at least 3 x spacing_m");
+      if (f.zone_depth_m < 3 * q.spacing_m) throw InputError(p.pointer("zone_depth_m"), "must be at least 3 x spacing_m");
+      const double count = 2.0 * f.zone_half_width_m * 2.0 * f.zone_half_width_m * f.zone_depth_m /
+                           (q.spacing_m * q.spacing_m * q.spacing_m);
+      if (count > 5e7) throw InputError(p.pointer("spacing_m"), "gives more than 5e7 particles or elements in the zone");
+      f.growth_ratio = p.in_range_or("growth_ratio", 1.0, 3.0, f.growth_ratio);
+      f.absorbing = p.boolean_or("absorbing", f.absorbing);
+      f.hourglass = p.in_range_or("hourglass", 0.0, 0.5, f.hourglass);
+      f.bulk_q1 = p.in_range_or("bulk_q1", 0.0, 5.0, f.bulk_q1);
+      f.bulk_q2 = p.in_range_or("bulk_q2", 0.0, 1.0, f.bulk_q2);
+    }
     q.half_model = p.boolean_or("half_model", q.half_model);
     q.cfl = p.in_range_or("cfl", 0.01, 1.0, q.cfl);
     q.smoothing_ratio = p.in_range_or("smoothing_ratio", 1.0, 2.0, q.smoothing_ratio);

@@ -8,7 +8,8 @@
 
 namespace erosion {
 
-enum class Tier { finnie, bitter, ode, sph };
+enum class Tier { finnie, bitter, ode, sph, fe, sph_fe };
+inline bool is_discrete(Tier t) { return t == Tier::sph || t == Tier::fe || t == Tier::sph_fe; }
 const char* tier_name(Tier t);
 bool tier_from_name(const std::string& name, Tier& out);
 
@@ -52,10 +53,23 @@ struct SphParams {
   bool heating = true, failure = true;
 };
 
+// fe and sph-fe tiers: a graded hex8 block [-W, W] x [0, W] x [-D, 0] (the
+// SphParams block) with a fine zone under the impacts: uniform elements of
+// the spacing (fe), or an SPH zone tied to the mesh (sph-fe).
+struct FeParams {
+  double zone_half_width_m = 0;     // fine / SPH zone [-w, w] x [0, w] x [-d, 0]
+  double zone_depth_m = 0;
+  double growth_ratio = 1.3;        // element size ratio outside the zone
+  bool absorbing = true;            // dampers on the bottom and outer faces (else they are held)
+  double hourglass = 0.1;           // viscous hourglass coefficient
+  double bulk_q1 = 1.5, bulk_q2 = 0.06;
+};
+
 struct ModelSpec {
   Tier tier = Tier::ode;
   OdeParams ode;
-  SphParams sph;
+  SphParams sph;  // sph, fe and sph-fe: spacing, block, time step, SPH options, end rule
+  FeParams fe;    // fe and sph-fe
 };
 
 struct CaseSpec {

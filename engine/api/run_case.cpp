@@ -7,7 +7,7 @@
 #include "models/bitter.hpp"
 #include "models/finnie.hpp"
 #include "models/ode_impact.hpp"
-#include "scene/sph_impact.hpp"
+#include "scene/discrete_impacts.hpp"
 
 namespace erosion {
 
@@ -17,12 +17,14 @@ const char* tier_name(Tier t) {
     case Tier::bitter: return "bitter";
     case Tier::ode: return "ode";
     case Tier::sph: return "sph";
+    case Tier::fe: return "fe";
+    case Tier::sph_fe: return "sph-fe";
   }
   return "?";
 }
 
 bool tier_from_name(const std::string& name, Tier& out) {
-  for (Tier t : {Tier::finnie, Tier::bitter, Tier::ode, Tier::sph})
+  for (Tier t : {Tier::finnie, Tier::bitter, Tier::ode, Tier::sph, Tier::fe, Tier::sph_fe})
     if (name == tier_name(t)) { out = t; return true; }
   return false;
 }
@@ -91,7 +93,7 @@ bool single_impact(const CaseSpec& spec, ImpactResult& im, long long& steps, std
 }  // namespace
 
 CaseResult run_case(const CaseSpec& spec, Observer& observer) {
-  if (spec.model.tier == Tier::sph) return run_sph_impacts(spec, observer);
+  if (is_discrete(spec.model.tier)) return run_discrete_impacts(spec, observer);
   const auto start = std::chrono::steady_clock::now();
   CaseResult r;
   r.impacting_mass_per_impact_kg = spec.erodent.mass_kg();

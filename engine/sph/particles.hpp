@@ -10,6 +10,7 @@
 namespace erosion::sph {
 
 constexpr std::uint8_t kFixX = 1, kFixY = 2, kFixZ = 4, kFixAll = 7;
+constexpr std::uint8_t kTied = 8;  // with kFixAll: driven by an attached body (sph/attached_body.hpp)
 
 struct Particles {
   std::vector<double> x, y, z;

@@ -49,7 +49,7 @@ SphSolver::SphSolver(const MaterialModel& model, const SphOptions& options) : mo
 std::size_t SphSolver::add_sphere(const RigidSphere& s) {
   spheres_.push_back(s);
   spheres_.back().active = true;
-  energy_.initial += (opt_.symmetry_y ? 0.5 : 1.0) * 0.5 * s.mass * (s.vx * s.vx + s.vy * s.vy + s.vz * s.vz);
+  own_energy_.initial += (opt_.symmetry_y ? 0.5 : 1.0) * 0.5 * s.mass * (s.vx * s.vx + s.vy * s.vy + s.vz * s.vz);
   max_sphere_speed_ = std::max(max_sphere_speed_, std::sqrt(s.vx * s.vx + s.vy * s.vy + s.vz * s.vz));
   return spheres_.size() - 1;
 }
@@ -78,10 +78,36 @@ void SphSolver::initialize() {
   refresh_ghosts();
   compute_forces_particles();
   compute_contact_forces();
+  if (body_) {
+    body_->contact(spheres_, dt_);
+    body_->forces(0.0, 0.0, p_);
+  }
+  record_sphere_contact();
   dt_ = compute_stable_dt();
+  if (body_) dt_ = std::min(dt_, body_->stable_dt());
   dt_first_ = dt_;
-  energy_.internal = 0;
-  for (std::size_t i = 0; i < n; ++i) energy_.internal += p_.mass[i] * p_.mat.energy[i];
+  refresh_energy();
+}
+
+void SphSolver::refresh_energy() {
+  const std::size_t n = p_.n_real;
+  double ke = 0, ie = 0;
+#pragma omp parallel for schedule(static) reduction(+ : ke, ie)
+  for (std::size_t i = 0; i < n; ++i) {
+    // Driven particles move with the body: their mass is lumped into it, and so is their kinetic energy.
+    if (!(p_.fixed[i] & kTied))
+      ke += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
+    ie += p_.mass[i] * p_.mat.energy[i];
+  }
+  const double half_factor = opt_.symmetry_y ? 0.5 : 1.0;  // a half model holds half of each sphere's energy
+  double kes = 0;
+  for (const auto& s : spheres_)  // departed spheres keep the energy they left with
+    kes += half_factor * 0.5 * s.mass * (s.vx * s.vx + s.vy * s.vy + s.vz * s.vz);
+  own_energy_.kinetic_target = ke;
+  own_energy_.internal = ie;
+  own_energy_.kinetic_spheres = kes;
+  energy_ = own_energy_;
+  if (body_) body_->add_energy(energy_);
 }
 
 void SphSolver::rebuild_neighbours() {
@@ -347,7 +373,13 @@ void SphSolver::compute_contact_forces() {
     if (opt_.symmetry_y) Fy = 0.0;  // the mirror half pushes back equally
     if (opt_.symmetry_y) { Fx *= 2.0; Fz *= 2.0; }  // the sphere is whole: the mirror half of the target pushes too
     s.fx = Fx; s.fy = Fy; s.fz = Fz;
-    const double F = std::sqrt(Fx * Fx + Fy * Fy + Fz * Fz);
+  }
+}
+
+void SphSolver::record_sphere_contact() {
+  for (auto& s : spheres_) {
+    if (!s.active) continue;
+    const double F = std::sqrt(s.fx * s.fx + s.fy * s.fy + s.fz * s.fz);
     if (F > 0.0) {
       if (!s.touched) s.first_contact_time = time_;
       s.touched = true;
@@ -374,6 +406,7 @@ void SphSolver::advance_velocities(double k) {
     // Work of each force over the kick, with the mean of the half-step
     // velocities (exactly the kinetic energy change of central difference).
     const double mv[3] = {0.5 * (ox + p_.vx[i]), 0.5 * (oy + p_.vy[i]), 0.5 * (oz + p_.vz[i])};
+    if (f & kTied) continue;  // the body that drives it accounts for its work
     w_av += k * dot3(&fav_[3 * i], mv);
     w_as += k * dot3(&fas_[3 * i], mv);
     w_con += k * dot3(&fcon_[3 * i], mv);
@@ -387,9 +420,9 @@ void SphSolver::advance_velocities(double k) {
     s.vz += k * s.fz / s.mass;
     w_con += half_factor * k * (s.fx * 0.5 * (ox + s.vx) + s.fy * 0.5 * (oy + s.vy) + s.fz * 0.5 * (oz + s.vz));
   }
-  energy_.viscous -= w_av;
-  energy_.artificial_stress -= w_as;
-  energy_.contact -= w_con;
+  own_energy_.viscous -= w_av;
+  own_energy_.artificial_stress -= w_as;
+  own_energy_.contact -= w_con;
 }
 
 void SphSolver::advance_positions() {
@@ -454,7 +487,9 @@ StepStatus SphSolver::step() {
   const double dt_old = dt_;
   const double kick = steps_ == 0 ? 0.5 * dt_ : 0.5 * (dt_prev_ + dt_);
   advance_velocities(kick);
+  if (body_) body_->kick(kick, p_, ParticleForces{fav_.data(), fas_.data(), fcon_.data()});
   advance_positions();
+  if (body_) body_->drift(dt_);
   time_ += dt_;
 
   double moved = 0;
@@ -470,25 +505,19 @@ StepStatus SphSolver::step() {
   refresh_ghosts();
   compute_forces_particles();
   compute_contact_forces();
-
-  // Energy ledger at the half step.
-  double ke = 0, ie = 0;
-#pragma omp parallel for schedule(static) reduction(+ : ke, ie)
-  for (std::size_t i = 0; i < n; ++i) {
-    ke += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
-    ie += p_.mass[i] * p_.mat.energy[i];
+  StepStatus body_status;
+  if (body_) {
+    body_->contact(spheres_, dt_);
+    body_status = body_->forces(dt_, time_, p_);
   }
-  const double half_factor = opt_.symmetry_y ? 0.5 : 1.0;  // a half model holds half of each sphere's energy
-  double kes = 0;
-  for (const auto& s : spheres_)  // departed spheres keep the energy they left with
-    kes += half_factor * 0.5 * s.mass * (s.vx * s.vx + s.vy * s.vy + s.vz * s.vz);
-  energy_.kinetic_target = ke;
-  energy_.internal = ie;
-  energy_.kinetic_spheres = kes;
+  record_sphere_contact();
+  refresh_energy();
 
   dt_prev_ = dt_old;
   dt_ = compute_stable_dt();
+  if (body_) dt_ = std::min(dt_, body_->stable_dt());
   ++steps_;
+  if (!body_status.ok) return body_status;
   return check_stability();
 }
 
@@ -535,6 +564,7 @@ double SphSolver::detached_mass() const {
 void SphSolver::total_momentum(double out[3]) const {
   out[0] = out[1] = out[2] = 0;
   for (std::size_t i = 0; i < p_.n_real; ++i) {
+    if (p_.fixed[i] & kTied) continue;  // counted in the body's lumped masses
     out[0] += p_.mass[i] * p_.vx[i];
     out[1] += p_.mass[i] * p_.vy[i];
     out[2] += p_.mass[i] * p_.vz[i];
@@ -545,6 +575,7 @@ void SphSolver::total_momentum(double out[3]) const {
     out[1] += half_factor * s.mass * s.vy;
     out[2] += half_factor * s.mass * s.vz;
   }
+  if (body_) body_->add_momentum(out);
 }
 
 }  // namespace erosion::sph

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "materials/material_model.hpp"
+#include "sph/attached_body.hpp"
 #include "sph/energy_ledger.hpp"
 #include "sph/neighbour_list.hpp"
 #include "sph/particles.hpp"
@@ -42,11 +43,6 @@ struct SphOptions {
   double min_dt_ratio = 1e-3;           // dt below this x the first dt: unstable
 };
 
-struct StepStatus {
-  bool ok = true;
-  std::string reason;  // why it went unstable
-};
-
 class SphSolver {
  public:
   SphSolver(const MaterialModel& model, const SphOptions& options);
@@ -56,6 +52,8 @@ class SphSolver {
   std::vector<RigidSphere>& spheres() { return spheres_; }
   // Adds a sphere (counted into the initial energy) and returns its index.
   std::size_t add_sphere(const RigidSphere& s);
+  // A body that shares the loop (not owned); set before initialize().
+  void attach(AttachedBody* body) { body_ = body; }
 
   void initialize();           // after particles are placed: lists, forces, dt
   StepStatus step();           // one explicit step
@@ -82,6 +80,8 @@ class SphSolver {
   void store_stress_times_correction(std::size_t i, const double* s);  // P_i = sigma_i C_i
   void compute_forces_particles();
   void compute_contact_forces();
+  void record_sphere_contact();
+  void refresh_energy();
   void advance_velocities(double dt_kick);
   void advance_positions();
   double compute_stable_dt() const;
@@ -96,7 +96,9 @@ class SphSolver {
   double time_ = 0, dt_ = 0, dt_prev_ = 0, dt_first_ = 0;
   long steps_ = 0;
   std::size_t builds_ = 0;
-  EnergyLedger energy_;
+  EnergyLedger own_energy_;                     // the particles' and spheres' share
+  EnergyLedger energy_;                         // with the attached body's added
+  AttachedBody* body_ = nullptr;
   // per-step buffers (sized once)
   std::vector<double> C_;                       // 9 per particle: gradient correction
   std::vector<double> fav_, fas_, fcon_;        // 3 per particle: viscous, artificial stress, contact forces

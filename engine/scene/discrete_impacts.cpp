@@ -1,11 +1,15 @@
-#include "scene/sph_impact.hpp"
+#include "scene/discrete_impacts.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
+#include <memory>
+
 #include "api/impact_pattern.hpp"
+#include "coupling/tied_fe_body.hpp"
+#include "fe/fe_body.hpp"
 #include "sph/lattice.hpp"
 #include "sph/sph_solver.hpp"
 
@@ -16,17 +20,41 @@ namespace {
 using sph::RigidSphere;
 using sph::SphSolver;
 
-// Largest downward displacement of an intact particle of the original surface layer.
-double crater_depth(const sph::Particles& p) {
+// Largest downward displacement of an intact particle of the original
+// surface layer, or of a live node of the original top face.
+double crater_depth(const sph::Particles& p, const fe::FeBody* body) {
   double deepest = 0;
   for (std::size_t i = 0; i < p.n_real; ++i)
     if (p.top[i] && !p.mat.failed[i]) deepest = std::max(deepest, p.z0[i] - p.z[i]);
+  if (body)
+    for (std::size_t a = 0; a < body->nodes(); ++a)
+      if (body->mesh().z[a] == 0.0 && body->live_elements[a] > 0) deepest = std::max(deepest, -body->z[a]);
   return deepest;
+}
+
+// The mesh of the fe and sph-fe tiers.
+// Zone sizes are rounded to whole spacings, so that particles fill the hole exactly.
+double whole_spacings(double length, double s) { return std::max(3.0, std::round(length / s)) * s; }
+
+fe::HexMesh target_mesh(const CaseSpec& spec, bool half) {
+  const SphParams& sp = spec.model.sph;
+  const FeParams& fp = spec.model.fe;
+  fe::GradedBlockSpec g;
+  g.half_width = sp.block_half_width_m;
+  g.depth = sp.block_depth_m;
+  g.half_model = half;
+  g.fine_size = sp.spacing_m;
+  g.fine_half_width = whole_spacings(fp.zone_half_width_m, sp.spacing_m);
+  g.fine_depth = whole_spacings(fp.zone_depth_m, sp.spacing_m);
+  g.growth = fp.growth_ratio;
+  g.hole = spec.model.tier == Tier::sph_fe;
+  g.absorbing_bottom = g.absorbing_sides = fp.absorbing;
+  return fe::build_graded_block(g);
 }
 
 }  // namespace
 
-CaseResult run_sph_impacts(const CaseSpec& spec, Observer& observer) {
+CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
   const auto start = std::chrono::steady_clock::now();
   CaseResult r;
   r.impacting_mass_per_impact_kg = spec.erodent.mass_kg();
@@ -51,9 +79,36 @@ CaseResult run_sph_impacts(const CaseSpec& spec, Observer& observer) {
   opt.av_beta = sp.av_beta;
   opt.symmetry_y = half;
   SphSolver solver(model, opt);
-  const double w = sp.block_half_width_m, d = sp.block_depth_m, s = sp.spacing_m;
-  sph::fill_box(solver.particles(), model, s, {-w, w, half ? 0.0 : -w, w, -d, 0.0}, -d + 2.0 * s);
+  const double s = sp.spacing_m;
+  const Tier tier = spec.model.tier;
+  std::unique_ptr<fe::FeBody> mesh_body;
+  std::unique_ptr<coupling::TiedFeBody> tie;
+  if (tier == Tier::sph) {
+    const double w = sp.block_half_width_m, d = sp.block_depth_m;
+    sph::fill_box(solver.particles(), model, s, {-w, w, half ? 0.0 : -w, w, -d, 0.0}, -d + 2.0 * s);
+  } else {
+    const FeParams& fp = spec.model.fe;
+    fe::FeOptions fo;
+    fo.hourglass = fp.hourglass;
+    fo.bulk_q1 = fp.bulk_q1;
+    fo.bulk_q2 = fp.bulk_q2;
+    mesh_body = std::make_unique<fe::FeBody>(model, fo, target_mesh(spec, half));
+    if (!fp.absorbing)  // without dampers the bottom is held
+      for (std::size_t a = 0; a < mesh_body->nodes(); ++a)
+        if (mesh_body->z[a] <= -sp.block_depth_m * (1 - 1e-12)) mesh_body->fixed[a] = fe::kNodeFixX | fe::kNodeFixY | fe::kNodeFixZ;
+    tie = std::make_unique<coupling::TiedFeBody>(*mesh_body, half);
+    if (tier == Tier::sph_fe) {
+      const double w = whole_spacings(fp.zone_half_width_m, s), d = whole_spacings(fp.zone_depth_m, s);
+      sph::fill_box(solver.particles(), model, s, {-w, w, half ? 0.0 : -w, w, -d, 0.0});
+      tie->tie(solver.particles(), 0.75 * s);
+    }
+    solver.attach(tie.get());
+    r.elements = static_cast<long long>(mesh_body->elements());
+  }
   r.particles = static_cast<long long>(solver.particles().n_real);
+  auto lost_mass = [&] {
+    return (solver.failed_mass() + (mesh_body ? mesh_body->eroded_mass() : 0.0)) * (half ? 2.0 : 1.0);
+  };
 
   const double R = spec.erodent.radius_m(), V = spec.velocity_m_s;
   const double a = spec.angle_deg * M_PI / 180.0;
@@ -109,10 +164,10 @@ CaseResult run_sph_impacts(const CaseSpec& spec, Observer& observer) {
       im.max_indentation_m = b.max_indentation;
       im.offset_x_m = offsets[current].first;
       im.offset_y_m = offsets[current].second;
-      const double failed = solver.failed_mass() * (half ? 2.0 : 1.0);
+      const double failed = lost_mass();
       im.mass_loss_kg = failed - prev_failed;
       prev_failed = failed;
-      im.crater_depth_m = crater_depth(solver.particles());
+      im.crater_depth_m = crater_depth(solver.particles(), mesh_body.get());
       r.impacts.push_back(im);
       r.cumulative_mass_loss_kg.push_back(failed);
       r.cumulative_detached_mass_kg.push_back(solver.detached_mass() * (half ? 2.0 : 1.0));
@@ -133,10 +188,11 @@ CaseResult run_sph_impacts(const CaseSpec& spec, Observer& observer) {
   {
     const sph::EnergyLedger& e = solver.energy();
     const double lost = e.initial - e.kinetic_spheres;
-    const double gained = e.kinetic_target + e.internal + e.viscous + e.artificial_stress + e.contact + e.boundary;
+    const double gained = e.kinetic_target + e.internal + e.viscous + e.artificial_stress + e.hourglass + e.contact +
+                          e.boundary + e.eroded;
     if (lost > 0) r.energy_transfer_error = (gained - lost) / lost;
   }
-  r.crater_depth_m = crater_depth(solver.particles());
+  r.crater_depth_m = crater_depth(solver.particles(), mesh_body.get());
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
