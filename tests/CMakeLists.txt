@@ -10,6 +10,7 @@ add_executable(erosion_tests
   unit/test_material_model.cpp
   unit/test_sph.cpp
   unit/test_fe.cpp
+  unit/test_coupling.cpp
 )
 target_link_libraries(erosion_tests PRIVATE erosion_sweeps Catch2::Catch2)
 target_compile_definitions(erosion_tests PRIVATE EROSION_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

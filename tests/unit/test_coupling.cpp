@@ -1,0 +1,139 @@
+// SPH-FE coupling verification: a pulse crossing the tied interface, and
+// momentum of particles + nodes + sphere.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "coupling/tied_fe_body.hpp"
+#include "fe/fe_body.hpp"
+#include "io/material_json.hpp"
+#include "sph/lattice.hpp"
+#include "sph/sph_solver.hpp"
+
+using namespace erosion;
+
+namespace {
+
+MaterialModel ti64(const char* name) {
+  MaterialModel model = MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/" + name));
+  return model;
+}
+
+}  // namespace
+
+TEST_CASE("A plane pulse crosses from SPH into FE: transmitted within 10 %, reflected energy under 10 %",
+          "[verification][coupling]") {
+  // A column 6 x 6 spacings across in uniaxial strain: SPH on top (60
+  // spacings), tied to hex8 below (60 elements, damped bottom). A sin^2
+  // piston pulse, 20 spacings long, enters at the top. Incident amplitude at
+  // 14.5 spacings above the interface, transmitted 15 elements below it.
+  // Measured: transmitted / incident 0.94, reflected amplitude 5.8 % (0.3 %
+  // of the energy). The pulse loses ~10 % of its amplitude per 25 spacings
+  // of SPH travel to the artificial viscosity (alpha = 1), which is most of
+  // the 6 % difference.
+  MaterialModel m = ti64("ti6al4v-elastic.json");
+  m.failure = false;
+  m.heating = false;
+  const double e = 1e-5;
+  fe::GradedBlockSpec g;
+  g.half_width = g.fine_half_width = 3 * e;
+  g.depth = 120 * e;
+  g.fine_depth = 60 * e;
+  g.fine_size = e;
+  g.growth = 1.0;
+  g.half_model = false;
+  g.hole = true;
+  g.absorbing_sides = false;
+  fe::FeOptions fo;
+  fe::FeBody body(m, fo, fe::build_graded_block(g));
+  for (std::size_t a = 0; a < body.nodes(); ++a) body.fixed[a] = fe::kNodeFixX | fe::kNodeFixY;
+  sph::SphOptions so;
+  so.spacing = e;
+  so.artificial_stress = 0;
+  sph::SphSolver s(m, so);
+  sph::Particles& p = s.particles();
+  sph::fill_box(p, m, e, {-3 * e, 3 * e, -3 * e, 3 * e, -60 * e, 0});
+  std::vector<std::size_t> piston;
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    p.fixed[i] = sph::kFixX | sph::kFixY;
+    if (p.z[i] > -3 * e) { p.fixed[i] = sph::kFixAll; piston.push_back(i); }
+  }
+  coupling::TiedFeBody tie(body, false);
+  REQUIRE(tie.tie(p, 0.75 * e) == 36);  // the bottom layer of 6 x 6 particles
+  s.attach(&tie);
+  s.initialize();
+  const double c = m.wave_speed(m.rho0), duration = 20 * e / c;
+  std::vector<std::size_t> sph_station, fe_station;
+  for (std::size_t i = 0; i < p.n_real; ++i)
+    if (std::fabs(p.z0[i] + 45.5 * e) < 0.1 * e) sph_station.push_back(i);
+  for (std::size_t a = 0; a < body.nodes(); ++a)
+    if (std::fabs(body.z[a] + 75 * e) < 0.1 * e) fe_station.push_back(a);
+  REQUIRE(!sph_station.empty());
+  REQUIRE(!fe_station.empty());
+  double incident = 0, reflected = 0, transmitted = 0;
+  while (s.time() < 130 * e / c) {
+    const double t = s.time() + 0.5 * s.dt();
+    const double sn = t < duration ? std::sin(M_PI * t / duration) : 0.0;
+    for (std::size_t i : piston) p.vz[i] = -sn * sn;
+    REQUIRE(s.step().ok);
+    double vs = 0, vf = 0;
+    for (std::size_t i : sph_station) vs += p.vz[i];
+    for (std::size_t a : fe_station) vf += body.vz[a];
+    vs /= sph_station.size();
+    vf /= fe_station.size();
+    const double tc = s.time() * c / e;  // time in spacings of travel
+    if (tc < 72) incident = std::max(incident, -vs);  // the incident pulse passes in [45, 66]
+    if (tc > 72) reflected = std::max(reflected, std::fabs(vs));  // the reflection returns in [74, 95]
+    transmitted = std::max(transmitted, -vf);
+  }
+  INFO("incident " << incident << ", transmitted " << transmitted << ", reflected " << reflected << " m/s");
+  CHECK(transmitted / incident == Approx(1.0).epsilon(0.10));
+  CHECK((reflected / incident) * (reflected / incident) < 0.10);  // energy goes as the amplitude squared
+}
+
+TEST_CASE("Momentum of SPH particles, FE nodes and sphere is conserved to round-off", "[verification][coupling]") {
+  // A free SPH zone tied into a free mesh (no dampers, nothing held), hit by a sphere.
+  const MaterialModel m = ti64("ti6al4v.json");
+  const double e = 1e-5;
+  fe::GradedBlockSpec g;
+  g.half_width = 2e-4;
+  g.depth = 2e-4;
+  g.fine_half_width = 6e-5;
+  g.fine_depth = 6e-5;
+  g.fine_size = e;
+  g.growth = 1.3;
+  g.half_model = false;
+  g.hole = true;
+  g.absorbing_bottom = g.absorbing_sides = false;
+  fe::FeBody body(m, fe::FeOptions{}, fe::build_graded_block(g));
+  sph::SphOptions so;
+  so.spacing = e;
+  sph::SphSolver s(m, so);
+  sph::fill_box(s.particles(), m, e, {-6e-5, 6e-5, -6e-5, 6e-5, -6e-5, 0});
+  coupling::TiedFeBody tie(body, false);
+  REQUIRE(tie.tie(s.particles(), 0.75 * e) > 0);
+  s.attach(&tie);
+  sph::RigidSphere b;
+  b.radius = 5e-5;
+  b.mass = 7890 * 4.0 / 3.0 * M_PI * std::pow(5e-5, 3);
+  b.z = b.radius + 1e-7;
+  b.x = 2e-5;
+  b.vz = -100;
+  b.vx = 40;
+  s.add_sphere(b);
+  s.initialize();
+  double p0[3];
+  s.total_momentum(p0);
+  const double scale = b.mass * 108.0;
+  for (int k = 0; k < 500; ++k) REQUIRE(s.step().ok);
+  REQUIRE(s.spheres()[0].touched);
+  double p1[3];
+  s.total_momentum(p1);
+  for (int d = 0; d < 3; ++d) {
+    INFO("component " << d << ": " << p0[d] << " -> " << p1[d]);
+    CHECK(std::fabs(p1[d] - p0[d]) < 1e-10 * scale);
+  }
+  // The energy ledger closes too (contact, viscosity, hourglass, internal, kinetic).
+  CHECK(std::fabs(s.energy().balance_error()) < 0.02);
+}
