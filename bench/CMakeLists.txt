@@ -6,3 +6,7 @@ target_compile_definitions(bench_material PRIVATE EROSION_SOURCE_DIR="${CMAKE_SO
 add_executable(bench_sph bench_sph.cpp)
 target_link_libraries(bench_sph PRIVATE erosion_engine)
 target_compile_definitions(bench_sph PRIVATE EROSION_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(bench_fe bench_fe.cpp)
+target_link_libraries(bench_fe PRIVATE erosion_engine)
+target_compile_definitions(bench_fe PRIVATE EROSION_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

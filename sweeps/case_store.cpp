@@ -56,6 +56,7 @@ void write_case_group(H5::Group& g, const SweepCase& c, const CaseResult& r,
   write_attr(g, "impacting_mass_per_impact_kg", r.impacting_mass_per_impact_kg);
   write_attr(g, "energy_balance_error", r.energy_balance_error);
   write_attr(g, "energy_transfer_error", r.energy_transfer_error);
+  write_attr(g, "hourglass_energy_ratio", r.hourglass_energy_ratio);
   write_attr(g, "particles", r.particles);
   write_attr(g, "elements", r.elements);
 
@@ -124,6 +125,7 @@ std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase
     r.impacting_mass_per_impact_kg = read_attr_double(g, "impacting_mass_per_impact_kg");
     r.energy_balance_error = read_attr_double(g, "energy_balance_error");
     r.energy_transfer_error = read_attr_double(g, "energy_transfer_error");
+    r.hourglass_energy_ratio = read_attr_double(g, "hourglass_energy_ratio");
     r.particles = read_attr_int(g, "particles");
     r.elements = read_attr_int(g, "elements");
     for (double mg : read_vector(g, "cumulative_detached_mass_mg")) r.cumulative_detached_mass_kg.push_back(mg * 1e-6);

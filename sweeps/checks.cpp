@@ -9,7 +9,7 @@ using nlohmann::json;
 
 namespace {
 const std::vector<std::string> kCaseQuantities = {"erosion_rate_mg_per_g", "crater_depth_m", "energy_balance_error",
-                                                  "energy_transfer_error"};
+                                                  "energy_transfer_error", "hourglass_energy_ratio"};
 const std::vector<std::string> kImpactQuantities = {"peak_force_n", "max_indentation_m", "contact_duration_s",
                                                     "rebound_speed_m_s", "rebound_angle_deg", "crater_depth_m",
                                                     "mass_loss_mg"};

@@ -149,6 +149,7 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
                       {"detached_mass_mg", detached},
                       {"energy_balance_error", num(r.energy_balance_error)},
                       {"energy_transfer_error", num(r.energy_transfer_error)},
+                      {"hourglass_energy_ratio", num(r.hourglass_energy_ratio)},
                       {"model_size", {{"particles", r.particles}, {"elements", r.elements}, {"steps", r.steps}}},
                       {"case_file", "cases/" + cases[i].spec.id + ".h5"}});
   }

@@ -39,6 +39,7 @@ struct CaseResult {
   std::vector<double> cumulative_detached_mass_kg;  // intact material cut off from the target
   double energy_balance_error = kNotComputed;      // |sum - initial| / initial kinetic energy, worst over the run
   double energy_transfer_error = kNotComputed;     // (target's gain - spheres' loss) / spheres' loss, at the end
+  double hourglass_energy_ratio = kNotComputed;    // FE hourglass dissipation / FE internal energy, at the end
   long long particles = 0, elements = 0;
 };
 

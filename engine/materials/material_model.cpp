@@ -187,8 +187,8 @@ PointUpdateInfo update_material_point(const MaterialModel& m, MaterialPoints& p,
   const double gr = m.eos.gamma0 * m.rho0;
   const double k = -0.5 * dt * trD / rho_mid;
   const double e1 = (p.energy[i] + dt * sd / rho_mid + k * (p.pressure[i] + p_cold)) / (1.0 - k * gr);
+  double e1_final = e1;
   double p1 = p_cold + gr * e1;
-  p.energy[i] = e1;
   p.density[i] = rho;
 
   // Damage and failure.
@@ -204,7 +204,14 @@ PointUpdateInfo update_material_point(const MaterialModel& m, MaterialPoints& p,
       t00 = t11 = t22 = t01 = t12 = t20 = 0.0;
     }
   }
-  if (p.failed[i]) p1 = std::max(p1, 0.0);  // a failed point carries no tension
+  if (p.failed[i] && p1 < 0.0) {
+    // A failed point carries no tension. Its energy must follow the pressure
+    // it really exerts (0 at the end of the step), or stretching it would
+    // create energy that no force supplied.
+    p1 = 0.0;
+    e1_final = p.energy[i] + dt * sd / rho_mid + k * p.pressure[i];
+  }
+  p.energy[i] = e1_final;
   p.pressure[i] = p1;
   p.sxx[i] = t00; p.syy[i] = t11; p.szz[i] = t22;
   p.sxy[i] = t01; p.syz[i] = t12; p.szx[i] = t20;

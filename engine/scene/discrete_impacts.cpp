@@ -191,6 +191,8 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     const double gained = e.kinetic_target + e.internal + e.viscous + e.artificial_stress + e.hourglass + e.contact +
                           e.boundary + e.eroded;
     if (lost > 0) r.energy_transfer_error = (gained - lost) / lost;
+    if (mesh_body && mesh_body->internal_energy() > 0)
+      r.hourglass_energy_ratio = mesh_body->energy().hourglass / mesh_body->internal_energy();
   }
   r.crater_depth_m = crater_depth(solver.particles(), mesh_body.get());
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

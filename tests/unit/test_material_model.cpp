@@ -224,3 +224,26 @@ TEST_CASE("Return mapping converges without NaN from 1e-3 to 1e7 1/s and near me
   CHECK(plastic > 1000);
   CHECK(near_melt > 100);
 }
+
+TEST_CASE("A failed point carries no tension and gains no energy when it is pulled apart", "[verification][material]") {
+  // Energy balance of a failed point: the work done on it is -p dV with the
+  // pressure it exerts, which is zero in tension. (Before this rule the
+  // energy equation used the unclipped EOS pressure, and an SPH crater
+  // gained 5x the impact energy from stretched failed particles.)
+  MaterialModel m = MaterialModel::from(ti64());
+  MaterialPoints p;
+  p.reset(1, m);
+  p.failed[0] = 1;
+  const double L[9] = {2e4, 0, 0, 0, 2e4, 0, 0, 0, 2e4};  // 6 % volumetric expansion over the path
+  const double dt = 1e-8;
+  const double e0 = p.energy[0];
+  for (int n = 0; n < 100; ++n) update_material_point(m, p, 0, L, dt, p.density[0] * std::exp(-6e4 * dt));
+  CHECK(p.pressure[0] == 0.0);
+  CHECK(p.sxx[0] == 0.0);
+  CHECK(p.energy[0] == Approx(e0).margin(1e-9));
+  // Compressed, it pushes back and stores the work as before.
+  const double C[9] = {-2e4, 0, 0, 0, -2e4, 0, 0, 0, -2e4};
+  for (int n = 0; n < 200; ++n) update_material_point(m, p, 0, C, dt, p.density[0] * std::exp(6e4 * dt));
+  CHECK(p.pressure[0] > 0.0);
+  CHECK(p.energy[0] > e0);
+}

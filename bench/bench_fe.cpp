@@ -1,0 +1,75 @@
+// Hex8 element-steps per second for a block of Ti-6Al-4V: the full element
+// update (volume gradient, strain rate, Johnson-Cook + damage +
+// Mie-Grueneisen, bulk viscosity, viscous hourglass, element step) plus the
+// node gather, kick and drift. Not a test.
+//   build/bench/bench_fe [edge_elements...]   (default 22 46 100: ~1e4, 1e5, 1e6)
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "fe/fe_body.hpp"
+#include "io/material_json.hpp"
+
+using namespace erosion;
+using namespace erosion::fe;
+
+namespace {
+
+double run(int edge, int threads, int steps, bool plastic) {
+  omp_set_num_threads(threads);
+  const MaterialModel model =
+      MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json"));
+  GradedBlockSpec g;
+  const double e = 5e-6, L = edge * e;
+  g.half_width = g.fine_half_width = 0.5 * L;
+  g.depth = g.fine_depth = L;
+  g.fine_size = e;
+  g.growth = 1.0;
+  g.half_model = false;
+  FeBody b(model, FeOptions{}, build_graded_block(g));
+  // A shear-and-compression velocity field: strong enough to yield the block, or gentle.
+  const double amp = plastic ? 20.0 : 0.2;
+  for (std::size_t a = 0; a < b.nodes(); ++a) {
+    b.vx[a] = amp * std::sin(2 * M_PI * b.z[a] / L);
+    b.vz[a] = -0.5 * amp * std::sin(2 * M_PI * b.x[a] / L);
+  }
+  double dt = b.stable_dt();
+  b.compute_forces(0.0, 0.0);
+  auto step = [&] {
+    b.kick(dt);
+    b.drift(dt);
+    b.compute_forces(dt, 0.0);
+    dt = b.stable_dt();
+  };
+  for (int k = 0; k < 3; ++k) step();  // warm-up
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k) step();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return b.elements() * double(steps) / wall;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> edges;
+  for (int a = 1; a < argc; ++a) edges.push_back(std::atoi(argv[a]));
+  if (edges.empty()) edges = {22, 46, 100};
+  std::printf("%10s %8s %8s %22s %22s\n", "elements", "state", "threads", "M element-steps/s", "per thread");
+  for (int e : edges)
+    for (bool plastic : {false, true})
+      for (int t : {1, 2}) {
+        const int steps = std::max(5, static_cast<int>(4e6 / (double(e) * e * e)));
+        std::vector<double> r;
+        for (int rep = 0; rep < 3; ++rep) r.push_back(run(e, t, steps, plastic));
+        std::sort(r.begin(), r.end());
+        std::printf("%10d %8s %8d %22.3f %22.3f\n", e * e * e, plastic ? "plastic" : "elastic", t, r[1] / 1e6,
+                    r[1] / 1e6 / t);
+      }
+  return 0;
+}
