@@ -30,3 +30,7 @@ foreach(spec sph-hertz sph-ti64-75 fe-hertz sph-fe-hertz fe-ti64-75 sph-fe-ti64-
   add_test(NAME verify.${spec}
            COMMAND bash -c "d=$(mktemp -d) && $<TARGET_FILE:erosion> run ${CMAKE_SOURCE_DIR}/cases/verify/${spec}.json -o $d -j 1 -q --no-plots; rc=$?; rm -rf $d; exit $rc")
 endforeach()
+
+# Where methods fail: the fe tier's border at 500 m/s, the sph tier past it.
+add_test(NAME stability.fe_fails_sph_completes_500
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/stability_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})

@@ -58,7 +58,8 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
       mass[mesh_.conn[8 * e + a]] += 0.125 * element_mass[e];
       ++live_elements[mesh_.conn[8 * e + a]];
     }
-    dt = std::min(dt, V / largest_face_area(ex, ey, ez) / model_.wave_speed(model_.rho0));
+    length0_.push_back(V / largest_face_area(ex, ey, ez));
+    dt = std::min(dt, length0_.back() / model_.wave_speed(model_.rho0));
   }
   stable_dt_ = opt_.cfl * dt;
   // Node -> corners (CSR), for a race-free gather of the corner forces.
@@ -87,8 +88,8 @@ bool FeBody::compute_forces(double dt, double time) {
   const double hg = opt_.hourglass, q1 = opt_.bulk_q1, q2 = opt_.bulk_q2, min_ratio = opt_.min_volume_ratio;
   const std::int32_t* conn = mesh_.conn.data();
   double best_dt = 1e300;
-  long bad = -1;
-  double bad_ratio = 0;
+  long bad = -1, crushed = -1;
+  double bad_ratio = 0, crushed_ratio = 0;
   int erode_count = 0;
 #pragma omp parallel for schedule(static) reduction(min : best_dt) reduction(+ : erode_count)
   for (std::size_t e = 0; e < E; ++e) {
@@ -134,6 +135,7 @@ bool FeBody::compute_forces(double dt, double time) {
     // with a force proportional to rho c V^(2/3).
     const double coef = 0.25 * hg * rho * c * ell * ell;
     double power = 0;
+#pragma GCC unroll 4
     for (int m = 0; m < 4; ++m) {
       const double* G = kHourglassBase[m];
       double hx = 0, hy = 0, hz = 0;
@@ -154,6 +156,10 @@ bool FeBody::compute_forces(double dt, double time) {
     q_power_[e] = -q * V * trD;
     // Element step: V / largest face area over the speed, with the bulk viscosity's share.
     const double lc = V / largest_face_area(ex, ey, ez);
+    if (lc < opt_.min_length_ratio * length0_[e]) {
+#pragma omp critical(fe_bad_element)
+      if (crushed < 0 || static_cast<long>(e) < crushed) { crushed = static_cast<long>(e); crushed_ratio = lc / length0_[e]; }
+    }
     const double Q = trD < 0 ? q1 * lc * -trD + q2 * c : 0.0;
     best_dt = std::min(best_dt, lc / (Q + std::sqrt(Q * Q + c * c)));
   }
@@ -161,6 +167,13 @@ bool FeBody::compute_forces(double dt, double time) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "element %ld %s (V/V0 = %.3g) at t = %.4g s", bad,
                   bad_ratio <= 0 ? "inverted" : "collapsed", bad_ratio, time);
+    why_ = buf;
+    return false;
+  }
+  if (crushed >= 0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "element %ld crushed (critical length %.3g of its initial) at t = %.4g s", crushed,
+                  crushed_ratio, time);
     why_ = buf;
     return false;
   }

@@ -21,6 +21,7 @@ struct FeOptions {
   double bulk_q1 = 1.5, bulk_q2 = 0.06;  // quadratic and linear bulk viscosity
   double cfl = 0.6;                // time-step safety factor on the element step
   double min_volume_ratio = 0.02;  // V / V0 below this: collapsing element (unstable)
+  double min_length_ratio = 0.05;  // critical length / its initial value below this: crushed element (unstable)
   bool dampers = true;             // viscous dampers on the mesh's boundary faces
 };
 
@@ -79,6 +80,7 @@ class FeBody {
   std::vector<double> fdamp_;                   // 3 per node
   std::vector<std::int32_t> node_start_, node_corner_;  // node -> (element * 8 + corner)
   std::vector<double> hg_power_, q_power_;      // per element, this step
+  std::vector<double> length0_;                 // per element: initial critical length V / A_max
   double stable_dt_ = 0;
   double eroded_mass_ = 0;
   FeEnergy energy_;

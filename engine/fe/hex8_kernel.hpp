@@ -37,7 +37,8 @@ inline double hex_volume_gradient(const double* x, const double* y, const double
                                   double* gz) {
   constexpr double twelfth = 1.0 / 12.0;
   double v = 0;
-  for (int a = 0; a < 8; ++a) {
+#pragma GCC unroll 8
+  for (int a = 0; a < 8; ++a) {  // unrolled: the relabelling folds into fixed offsets
     const int* p = kHexRotation[a];
     gx[a] = twelfth * twelve_dvdx0(y, z, p);
     gy[a] = twelfth * twelve_dvdx0(z, x, p);

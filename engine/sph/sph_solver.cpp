@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "sph/wendland_kernel.hpp"
@@ -470,7 +471,10 @@ StepStatus SphSolver::check_stability() const {
   }
   if (dt_ < opt_.min_dt_ratio * dt_first_) {
     st.ok = false;
-    st.reason = "time step collapsed to " + std::to_string(dt_) + " s";
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "time step collapsed to %.3g s (%.3g of the first), set by the %s", dt_,
+                  dt_ / dt_first_, body_ && body_->stable_dt() <= dt_ ? "mesh (a crushed element)" : "particles");
+    st.reason = buf;
     return st;
   }
   const double vmax = opt_.max_speed_m_s > 0 ? opt_.max_speed_m_s : 20.0 * max_sphere_speed_ + model_.wave_speed(model_.rho0);

@@ -40,7 +40,7 @@ struct SphOptions {
   // stability guards
   double max_energy_error = 0.1;        // |balance error| above this: unstable
   double max_speed_m_s = 0;             // 0: 20 x the fastest sphere + the wave speed
-  double min_dt_ratio = 1e-3;           // dt below this x the first dt: unstable
+  double min_dt_ratio = 0.05;           // dt below this x the first dt: unstable (a crushed element or particle)
 };
 
 class SphSolver {
