@@ -49,6 +49,8 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
                        {"smoothing_ratio", q.smoothing_ratio}, {"artificial_stress", q.artificial_stress},
                        {"av_alpha", q.av_alpha}, {"av_beta", q.av_beta}, {"end_time_factor", q.end_time_factor},
                        {"heating", q.heating}, {"failure", q.failure}};
+    if (q.friction_coefficient > 0)  // only when set, so that frictionless cases keep their ids
+      model["params"]["friction_coefficient"] = q.friction_coefficient;
     if (s.model.tier != Tier::sph) {
       const FeParams& f = s.model.fe;
       model["params"].update({{"zone_half_width_m", f.zone_half_width_m}, {"zone_depth_m", f.zone_depth_m},

@@ -139,6 +139,7 @@ ModelSpec parse_model(JsonObjectReader& root) {
     q.end_time_factor = p.in_range_or("end_time_factor", 1.0, 10.0, q.end_time_factor);
     q.heating = p.boolean_or("heating", q.heating);
     q.failure = p.boolean_or("failure", q.failure);
+    q.friction_coefficient = p.in_range_or("friction_coefficient", 0.0, 2.0, q.friction_coefficient);
     p.finish();
   } else if (mo.has("params")) {
     auto p = mo.object("params");

@@ -51,6 +51,7 @@ struct SphParams {
   double av_alpha = 1.0, av_beta = 2.0;
   double end_time_factor = 1.5;     // run ends at this x the time of the last impact
   bool heating = true, failure = true;
+  double friction_coefficient = 0;  // Coulomb, sphere-target (the sphere spins); 0: frictionless
 };
 
 // fe and sph-fe tiers: a graded hex8 block [-W, W] x [0, W] x [-D, 0] (the

@@ -5,8 +5,8 @@
 
 namespace erosion::coupling {
 
-TiedFeBody::TiedFeBody(fe::FeBody& fe, bool half_model, double contact_stiffness_factor)
-    : fe_(fe), half_(half_model), kappa_(contact_stiffness_factor) {}
+TiedFeBody::TiedFeBody(fe::FeBody& fe, bool half_model, double contact_stiffness_factor, double friction)
+    : fe_(fe), half_(half_model), kappa_(contact_stiffness_factor), mu_(friction) {}
 
 std::size_t TiedFeBody::tie(sph::Particles& p, double reach) {
   const fe::HexMesh& m = fe_.mesh();
@@ -88,20 +88,34 @@ void TiedFeBody::contact(std::vector<sph::RigidSphere>& spheres, double dt) {
   for (auto& s : spheres) {
     if (!s.active) continue;
     const double r2 = s.radius * s.radius;
-    double Fx = 0, Fy = 0, Fz = 0;
-#pragma omp parallel for schedule(static) reduction(+ : Fx, Fy, Fz)
+    double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
+#pragma omp parallel for schedule(static) reduction(+ : Fx, Fy, Fz, Tx, Ty, Tz)
     for (std::size_t a = 0; a < n; ++a) {
       if (fe_.live_elements[a] == 0) continue;  // eroding contact: nodes of removed elements drop out
       const double dx = fe_.x[a] - s.x, dy = fe_.y[a] - s.y, dz = fe_.z[a] - s.z;
       const double d2 = dx * dx + dy * dy + dz * dz;
       if (d2 >= r2) continue;
-      const double d = std::sqrt(d2);
-      const double f = k_over_m * fe_.mass[a] * (s.radius - d) / std::max(d, 1e-30);
-      fe_.fcon_x[a] += f * dx; fe_.fcon_y[a] += f * dy; fe_.fcon_z[a] += f * dz;
-      Fx -= f * dx; Fy -= f * dy; Fz -= f * dz;
+      const double d = std::max(std::sqrt(d2), 1e-30);
+      const double fn = k_over_m * fe_.mass[a] * (s.radius - d);
+      const double nrm[3] = {dx / d, dy / d, dz / d};
+      double f[3] = {fn * nrm[0], fn * nrm[1], fn * nrm[2]};  // on the node
+      if (mu_ > 0.0) {
+        const double v[3] = {fe_.vx[a], fe_.vy[a], fe_.vz[a]};
+        sph::coulomb_friction(s, mu_, fn, nrm, v, fe_.mass[a], dt, f);
+        const double r[3] = {s.radius * nrm[0], s.radius * nrm[1], s.radius * nrm[2]};
+        Tx -= r[1] * f[2] - r[2] * f[1];
+        Ty -= r[2] * f[0] - r[0] * f[2];
+        Tz -= r[0] * f[1] - r[1] * f[0];
+      }
+      fe_.fcon_x[a] += f[0]; fe_.fcon_y[a] += f[1]; fe_.fcon_z[a] += f[2];
+      Fx -= f[0]; Fy -= f[1]; Fz -= f[2];
     }
-    if (half_) { Fx *= 2.0; Fy = 0.0; Fz *= 2.0; }  // the mirror half of the target pushes too
+    if (half_) {  // the mirror half of the target pushes too
+      Fx *= 2.0; Fy = 0.0; Fz *= 2.0;
+      Tx = 0.0; Ty *= 2.0; Tz = 0.0;
+    }
     s.fx += Fx; s.fy += Fy; s.fz += Fz;
+    s.tx += Tx; s.ty += Ty; s.tz += Tz;
   }
 }
 

@@ -8,7 +8,8 @@
 //            nodes and particles together changes only by external forces
 //            (exactly, to round-off).
 //   contact  penalty between the spheres and the nodes of live elements,
-//            k = kappa M_a / dt^2, so that a mesh-only target works on its own.
+//            k = kappa M_a / dt^2, with the same Coulomb friction as the particles,
+//            so that a mesh-only target works on its own.
 //            kappa = 1 (the particles use 0.2 at a step half as long): with 0.2
 //            the penalty layer added 13 % to the Hertz indentation of the fe
 //            tier, with 1 it adds 2 % (cases/verify/fe-hertz.json).
@@ -25,7 +26,7 @@ namespace erosion::coupling {
 
 class TiedFeBody : public sph::AttachedBody {
  public:
-  TiedFeBody(fe::FeBody& fe, bool half_model, double contact_stiffness_factor = 1.0);
+  TiedFeBody(fe::FeBody& fe, bool half_model, double contact_stiffness_factor = 1.0, double friction = 0.0);
 
   // Ties the particles whose centre lies within `reach` of a hole wall face
   // (inside its extent); marks them kFixAll | kTied. Returns how many.
@@ -43,7 +44,7 @@ class TiedFeBody : public sph::AttachedBody {
  private:
   fe::FeBody& fe_;
   bool half_;
-  double kappa_;
+  double kappa_, mu_;
   std::vector<std::int32_t> tied_;                  // particle indices
   std::vector<std::array<std::int32_t, 4>> tie_nodes_;
   std::vector<std::array<double, 4>> tie_weights_;

@@ -78,6 +78,7 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
   opt.av_alpha = sp.av_alpha;
   opt.av_beta = sp.av_beta;
   opt.symmetry_y = half;
+  opt.friction = sp.friction_coefficient;
   SphSolver solver(model, opt);
   const double s = sp.spacing_m;
   const Tier tier = spec.model.tier;
@@ -96,7 +97,7 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     if (!fp.absorbing)  // without dampers the bottom is held
       for (std::size_t a = 0; a < mesh_body->nodes(); ++a)
         if (mesh_body->z[a] <= -sp.block_depth_m * (1 - 1e-12)) mesh_body->fixed[a] = fe::kNodeFixX | fe::kNodeFixY | fe::kNodeFixZ;
-    tie = std::make_unique<coupling::TiedFeBody>(*mesh_body, half);
+    tie = std::make_unique<coupling::TiedFeBody>(*mesh_body, half, 1.0, sp.friction_coefficient);
     if (tier == Tier::sph_fe) {
       const double w = whole_spacings(fp.zone_half_width_m, s), d = whole_spacings(fp.zone_depth_m, s);
       sph::fill_box(solver.particles(), model, s, {-w, w, half ? 0.0 : -w, w, -d, 0.0});

@@ -103,7 +103,8 @@ void SphSolver::refresh_energy() {
   const double half_factor = opt_.symmetry_y ? 0.5 : 1.0;  // a half model holds half of each sphere's energy
   double kes = 0;
   for (const auto& s : spheres_)  // departed spheres keep the energy they left with
-    kes += half_factor * 0.5 * s.mass * (s.vx * s.vx + s.vy * s.vy + s.vz * s.vz);
+    kes += half_factor * (0.5 * s.mass * (s.vx * s.vx + s.vy * s.vy + s.vz * s.vz) +
+                          0.5 * s.inertia() * (s.wx * s.wx + s.wy * s.wy + s.wz * s.wz));
   own_energy_.kinetic_target = ke;
   own_energy_.internal = ie;
   own_energy_.kinetic_spheres = kes;
@@ -351,29 +352,45 @@ void SphSolver::compute_contact_forces() {
   const std::size_t n = p_.n_real;
   std::fill(fcon_.begin(), fcon_.begin() + 3 * n, 0.0);
   const double rp = opt_.contact_thickness_ratio * opt_.spacing;
+  const double mu = opt_.friction;
   for (auto& s : spheres_) {
     s.fx = s.fy = s.fz = 0;
+    s.tx = s.ty = s.tz = 0;
     if (!s.active) continue;
     const double reach = s.radius + rp, reach2 = reach * reach;
-    double Fx = 0, Fy = 0, Fz = 0;
+    double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
     const double k_over_m = opt_.contact_stiffness_factor / (dt_ * dt_);
-#pragma omp parallel for schedule(static) reduction(+ : Fx, Fy, Fz)
+#pragma omp parallel for schedule(static) reduction(+ : Fx, Fy, Fz, Tx, Ty, Tz)
     for (std::size_t i = 0; i < n; ++i) {
       if (p_.mat.failed[i]) continue;  // eroding contact: failed particles drop out
       const double dx = p_.x[i] - s.x, dy = p_.y[i] - s.y, dz = p_.z[i] - s.z;
       const double d2 = dx * dx + dy * dy + dz * dz;
       if (d2 >= reach2) continue;
-      const double d = std::sqrt(d2);
-      const double f = k_over_m * p_.mass[i] * (reach - d) / std::max(d, 1e-30);
-      fcon_[3 * i] = f * dx; fcon_[3 * i + 1] = f * dy; fcon_[3 * i + 2] = f * dz;
-      p_.ax[i] += f * dx / p_.mass[i];
-      p_.ay[i] += f * dy / p_.mass[i];
-      p_.az[i] += f * dz / p_.mass[i];
-      Fx -= f * dx; Fy -= f * dy; Fz -= f * dz;
+      const double d = std::max(std::sqrt(d2), 1e-30);
+      const double fn = k_over_m * p_.mass[i] * (reach - d);
+      const double nrm[3] = {dx / d, dy / d, dz / d};
+      double f[3] = {fn * nrm[0], fn * nrm[1], fn * nrm[2]};  // on the particle
+      if (mu > 0.0) {
+        const double v[3] = {p_.vx[i], p_.vy[i], p_.vz[i]};
+        coulomb_friction(s, mu, fn, nrm, v, p_.mass[i], dt_, f);
+        // Torque on the sphere of -f applied at R n.
+        const double r[3] = {s.radius * nrm[0], s.radius * nrm[1], s.radius * nrm[2]};
+        Tx -= r[1] * f[2] - r[2] * f[1];
+        Ty -= r[2] * f[0] - r[0] * f[2];
+        Tz -= r[0] * f[1] - r[1] * f[0];
+      }
+      fcon_[3 * i] = f[0]; fcon_[3 * i + 1] = f[1]; fcon_[3 * i + 2] = f[2];
+      p_.ax[i] += f[0] / p_.mass[i];
+      p_.ay[i] += f[1] / p_.mass[i];
+      p_.az[i] += f[2] / p_.mass[i];
+      Fx -= f[0]; Fy -= f[1]; Fz -= f[2];
     }
-    if (opt_.symmetry_y) Fy = 0.0;  // the mirror half pushes back equally
-    if (opt_.symmetry_y) { Fx *= 2.0; Fz *= 2.0; }  // the sphere is whole: the mirror half of the target pushes too
+    if (opt_.symmetry_y) {  // the sphere is whole: the mirror half of the target pushes too
+      Fx *= 2.0; Fy = 0.0; Fz *= 2.0;
+      Tx = 0.0; Ty *= 2.0; Tz = 0.0;  // a torque is an axial vector: only its y part survives the mirror
+    }
     s.fx = Fx; s.fy = Fy; s.fz = Fz;
+    s.tx = Tx; s.ty = Ty; s.tz = Tz;
   }
 }
 
@@ -420,6 +437,11 @@ void SphSolver::advance_velocities(double k) {
     s.vy += k * s.fy / s.mass;
     s.vz += k * s.fz / s.mass;
     w_con += half_factor * k * (s.fx * 0.5 * (ox + s.vx) + s.fy * 0.5 * (oy + s.vy) + s.fz * 0.5 * (oz + s.vz));
+    const double owx = s.wx, owy = s.wy, owz = s.wz, inv_i = 1.0 / s.inertia();
+    s.wx += k * s.tx * inv_i;
+    s.wy += k * s.ty * inv_i;
+    s.wz += k * s.tz * inv_i;
+    w_con += half_factor * k * (s.tx * 0.5 * (owx + s.wx) + s.ty * 0.5 * (owy + s.wy) + s.tz * 0.5 * (owz + s.wz));
   }
   own_energy_.viscous -= w_av;
   own_energy_.artificial_stress -= w_as;

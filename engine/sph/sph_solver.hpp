@@ -37,6 +37,7 @@ struct SphOptions {
   bool symmetry_y = false;              // mirror ghosts across y = 0
   double contact_stiffness_factor = 0.2;  // kappa
   double contact_thickness_ratio = 0.5;   // particle contact radius / spacing
+  double friction = 0.0;                  // Coulomb coefficient between spheres and target (0: frictionless)
   // stability guards
   double max_energy_error = 0.1;        // |balance error| above this: unstable
   double max_speed_m_s = 0;             // 0: 20 x the fastest sphere + the wave speed

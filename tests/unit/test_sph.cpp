@@ -282,3 +282,38 @@ TEST_CASE("Plate impact: the shock travels at C0 + S u_p within 5 %", "[verifica
     CHECK(r.plateau_speed == Approx(u_p).epsilon(0.03));
   }
 }
+
+TEST_CASE("Coulomb friction: a sliding oblique impact transfers mu of the normal impulse and spins the sphere",
+          "[verification][sph]") {
+  // A rigid sphere slides throughout its contact when the slip speed at the
+  // contact point stays positive: v_t - (1 + 5/2) mu dv_n > 0 (here 40 - 14
+  // m/s). Then the tangential impulse is mu times the normal one, and the
+  // spin is omega R = (5/2) mu dv_n (I = 2/5 m R^2). Measured: dv_t / dv_n =
+  // 0.0996 (-0.4 %), omega R = 9.98 m/s against 9.96 (+0.2 %), energy 2e-5.
+  const MaterialModel m = elastic_ti64();
+  const double mu = 0.1;
+  SphOptions o;
+  o.spacing = 1.3e-5;
+  o.symmetry_y = true;
+  o.artificial_stress = 0;
+  o.friction = mu;
+  SphSolver s(m, o);
+  fill_box(s.particles(), m, o.spacing, {-2e-4, 2.6e-4, 0, 1.56e-4, -1.56e-4, 0}, -1.56e-4 + 2 * o.spacing);
+  RigidSphere b;
+  b.radius = 2.5e-4;
+  b.mass = 7890 * 4.0 / 3.0 * M_PI * std::pow(2.5e-4, 3);
+  b.z = b.radius + 1e-7;
+  b.vx = 40;
+  b.vz = -20;
+  s.add_sphere(b);
+  s.initialize();
+  while (!(s.spheres()[0].touched && !s.spheres()[0].in_contact)) REQUIRE(s.step().ok);
+  const RigidSphere& e = s.spheres()[0];
+  const double dvn = e.vz - b.vz, dvt = b.vx - e.vx;
+  INFO("dv_n " << dvn << ", dv_t " << dvt << ", omega R " << e.wy * e.radius << " m/s, energy error "
+               << s.energy().balance_error());
+  REQUIRE(dvn > 30.0);  // it bounced
+  CHECK(dvt / dvn == Approx(mu).epsilon(0.05));
+  CHECK(e.wy * e.radius == Approx(2.5 * mu * dvn).epsilon(0.05));
+  CHECK(std::fabs(s.energy().balance_error()) < 0.01);
+}
