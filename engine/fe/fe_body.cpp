@@ -19,9 +19,9 @@ double largest_face_area(const double* x, const double* y, const double* z) {
     const double d1[3] = {x[f[2]] - x[f[0]], y[f[2]] - y[f[0]], z[f[2]] - z[f[0]]};
     const double d2[3] = {x[f[3]] - x[f[1]], y[f[3]] - y[f[1]], z[f[3]] - z[f[1]]};
     const double c[3] = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2], d1[0] * d2[1] - d1[1] * d2[0]};
-    best = std::max(best, 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]));
+    best = std::max(best, c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
   }
-  return best;
+  return 0.5 * std::sqrt(best);  // one root for the largest of the six
 }
 
 }  // namespace
