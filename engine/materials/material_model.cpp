@@ -20,16 +20,14 @@ MaterialModel MaterialModel::from(const MaterialData& m) {
 }
 
 double MaterialModel::wave_speed(double density) const {
-  const double k = rho0 * eos.C0_m_s * eos.C0_m_s;
-  const double mu = density / rho0 - 1.0;
   // Stretched (or failed and expanded) material is not stiffer than at rest:
-  // the speed at rest, not sqrt(K / rho) growing without bound as rho -> 0
-  // (a torn-off failed particle at 1 % density set a time step 20x too small).
-  if (mu <= 0.0) return std::sqrt((k + 4.0 / 3.0 * G) / rho0);
-  // Compressed: the tangent bulk modulus rho dp/drho of the cold curve.
-  const double a = 1.0 - 0.5 * eos.gamma0, den = 1.0 - (eos.S - 1.0) * mu;
-  const double dp_dmu = k * ((1.0 + 2.0 * a * mu) / (den * den) + 2.0 * (eos.S - 1.0) * mu * (1.0 + a * mu) / (den * den * den));
-  return std::sqrt(((1.0 + mu) * dp_dmu + 4.0 / 3.0 * G) / density);
+  // below rho0 the speed at rest, not sqrt(K / rho) growing without bound as
+  // rho -> 0 (a torn-off failed particle at 1 % density set a time step 10x
+  // too small). In compression sqrt(K / rho) with the reference modulus; the
+  // cold curve's tangent modulus was tried and made the fe tier's Hertz
+  // impact noisier (energy error 0.28 % -> 1.6 %), not understood yet.
+  const double K = rho0 * eos.C0_m_s * eos.C0_m_s;
+  return std::sqrt((K + 4.0 / 3.0 * G) / std::max(density, rho0));
 }
 
 void MaterialPoints::reset(std::size_t n, const MaterialModel& model) {

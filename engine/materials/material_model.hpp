@@ -31,10 +31,9 @@ struct MaterialModel {
   int max_iterations = 60;
 
   static MaterialModel from(const MaterialData& m);
-  // Longitudinal wave speed: at and below the reference density with the EOS
-  // bulk modulus rho0 C0^2 (DESIGN.md), in compression with the tangent
-  // modulus of the Mie-Grueneisen cold curve. Used for time steps,
-  // artificial viscosity and boundary impedances.
+  // Longitudinal wave speed sqrt((rho0 C0^2 + 4G/3) / max(rho, rho0)) with the
+  // EOS bulk modulus (DESIGN.md); never above the speed at rest. Used for
+  // time steps, artificial viscosity and boundary impedances.
   double wave_speed(double density) const;
 };
 

@@ -248,17 +248,12 @@ TEST_CASE("A failed point carries no tension and gains no energy when it is pull
   CHECK(p.energy[0] > e0);
 }
 
-TEST_CASE("Wave speed: c_L at rest and in tension, the cold curve's tangent modulus in compression",
+TEST_CASE("Wave speed: c_L at rest, no higher in tension (torn material), sqrt(K / rho) in compression",
           "[verification][material]") {
   const MaterialModel m = MaterialModel::from(ti64());
-  const double cl = std::sqrt((m.rho0 * m.eos.C0_m_s * m.eos.C0_m_s + 4.0 / 3.0 * m.G) / m.rho0);
+  const double K = m.rho0 * m.eos.C0_m_s * m.eos.C0_m_s;
+  const double cl = std::sqrt((K + 4.0 / 3.0 * m.G) / m.rho0);
   CHECK(m.wave_speed(m.rho0) == Approx(cl).epsilon(1e-14));
   CHECK(m.wave_speed(0.01 * m.rho0) == Approx(cl).epsilon(1e-14));  // no runaway speed in torn, expanded material
-  for (double mu : {0.01, 0.1, 0.3}) {
-    const double rho = m.rho0 * (1 + mu), h = 1e-6;
-    const double dpdrho = (gruneisen_cold_pressure(m.eos, m.rho0, mu + h) - gruneisen_cold_pressure(m.eos, m.rho0, mu - h)) /
-                          (2 * h * m.rho0);
-    const double expected = std::sqrt((rho * dpdrho + 4.0 / 3.0 * m.G) / rho);
-    CHECK(m.wave_speed(rho) == Approx(expected).epsilon(1e-6));
-  }
+  CHECK(m.wave_speed(1.2 * m.rho0) == Approx(std::sqrt((K + 4.0 / 3.0 * m.G) / (1.2 * m.rho0))).epsilon(1e-14));
 }
