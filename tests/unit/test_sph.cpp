@@ -271,8 +271,8 @@ ShockMeasurement plate_impact(double u_p, double av_alpha) {
 }  // namespace
 
 TEST_CASE("Plate impact: the shock travels at C0 + S u_p within 5 %", "[verification][sph]") {
-  // Measured (alpha = 1): -0.13 % at 200 m/s, -0.16 % at 500, -0.18 % at 1000;
-  // the plateau behind the front within 0.8 % of u_p (momentum jump condition).
+  // Measured (alpha = 1): -0.14 % at 200 m/s, -0.17 % at 500, -0.05 % at 1000;
+  // the plateau behind the front within 1.6 % of u_p (momentum jump condition).
   const MaterialModel m = elastic_ti64();
   for (double u_p : {200.0, 500.0, 1000.0}) {
     const double us_theory = m.eos.C0_m_s + m.eos.S * u_p;
