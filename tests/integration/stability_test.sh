@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Where methods fail (issue 5): at 500 m/s normal impact the fe tier must go
-# unstable, with its diagnostic, and the sph tier must complete with a bounded
+# Where methods fail (issue 5): at 500 m/s normal impact the fe tier must fail
+# — go unstable with its diagnostic, or finish with hourglass control holding
+# more than 20 % of the internal energy (4x the 5 % criterion: an answer the
+# mesh can no longer give) — and the sph tier must complete with a bounded
 # energy error. A change that moves either border fails this test.
 #   stability_test.sh EROSION_BIN SOURCE_DIR
 set -uo pipefail
@@ -11,8 +13,11 @@ fail=0
 /usr/bin/python3 - "$out/fe/summary.json" <<'PY' || fail=1
 import json, sys
 c = json.load(open(sys.argv[1]))["cases"][0]
-print("fe 500 m/s:", c["status"], "-", c["diagnostics"])
-sys.exit(0 if c["status"] == "unstable" and c["diagnostics"] else 1)
+hg = c["hourglass_energy_ratio"]
+print("fe 500 m/s:", c["status"], "-", c["diagnostics"], "- hourglass / internal energy", hg)
+unstable = c["status"] == "unstable" and c["diagnostics"]
+hourglass_dominated = c["status"] == "ok" and hg is not None and hg > 0.2
+sys.exit(0 if unstable or hourglass_dominated else 1)
 PY
 "$bin" run "$src/cases/stability-sph-500.json" -o "$out/sph" -j 1 -q --no-plots >/dev/null 2>&1 || fail=1
 /usr/bin/python3 - "$out/sph/summary.json" <<'PY' || fail=1
