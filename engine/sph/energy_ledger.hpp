@@ -10,7 +10,7 @@ struct EnergyLedger {
   double viscous = 0;             // dissipated by artificial (SPH) and bulk (FE) viscosity
   double artificial_stress = 0;   // work absorbed by the artificial stress
   double hourglass = 0;           // dissipated by hourglass control (FE)
-  double boundary = 0;            // absorbed by boundaries (none for SPH-only blocks)
+  double boundary = 0;            // absorbed by the FE dampers (none for SPH-only blocks)
   double eroded = 0;              // carried away by removed material
   double initial = 0;             // kinetic energy brought in by the spheres
   double total() const {
