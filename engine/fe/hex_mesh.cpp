@@ -53,16 +53,17 @@ std::vector<double> graded_axis(double lo, double lo_fine, double hi_fine, doubl
 HexMesh build_graded_block(const GradedBlockSpec& s) {
   if (!(s.fine_size > 0) || !(s.half_width > 0) || !(s.depth > 0))
     throw std::invalid_argument("graded block: sizes must be positive");
-  if (s.fine_half_width > s.half_width * (1 + 1e-12) || s.fine_depth > s.depth * (1 + 1e-12))
+  const double fy = s.fine_half_width_y > 0 ? s.fine_half_width_y : s.fine_half_width;
+  if (s.fine_half_width > s.half_width * (1 + 1e-12) || fy > s.half_width * (1 + 1e-12) ||
+      s.fine_depth > s.depth * (1 + 1e-12))
     throw std::invalid_argument("graded block: the fine zone must lie inside the block");
   if (!(s.growth >= 1.0)) throw std::invalid_argument("graded block: growth ratio must be >= 1");
   int fx0, fx1, fy0, fy1, fz0, fz1;
   const std::vector<double> cx =
       graded_axis(-s.half_width, -s.fine_half_width, s.fine_half_width, s.half_width, s.fine_size, s.growth, fx0, fx1);
   const std::vector<double> cy =
-      s.half_model ? graded_axis(0.0, 0.0, s.fine_half_width, s.half_width, s.fine_size, s.growth, fy0, fy1)
-                   : graded_axis(-s.half_width, -s.fine_half_width, s.fine_half_width, s.half_width, s.fine_size,
-                                 s.growth, fy0, fy1);
+      s.half_model ? graded_axis(0.0, 0.0, fy, s.half_width, s.fine_size, s.growth, fy0, fy1)
+                   : graded_axis(-s.half_width, -fy, fy, s.half_width, s.fine_size, s.growth, fy0, fy1);
   const std::vector<double> cz = graded_axis(-s.depth, -s.fine_depth, 0.0, 0.0, s.fine_size, s.growth, fz0, fz1);
   const int nx = static_cast<int>(cx.size()) - 1, ny = static_cast<int>(cy.size()) - 1,
             nz = static_cast<int>(cz.size()) - 1;

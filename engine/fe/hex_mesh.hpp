@@ -31,7 +31,8 @@ struct GradedBlockSpec {
   double depth = 0;               // [-D, 0] in z; the top face z = 0 is free
   bool half_model = true;
   double fine_size = 0;           // element edge in the fine zone
-  double fine_half_width = 0;     // fine zone [-fw, fw] x [0 | -fw, fw] x [-fd, 0]
+  double fine_half_width = 0;     // fine zone [-fw, fw] x [0 | -fwy, fwy] x [-fd, 0]
+  double fine_half_width_y = 0;   // fwy; 0: the same as fw
   double fine_depth = 0;
   double growth = 1.2;            // size ratio of neighbouring elements outside the fine zone
   bool hole = false;              // leave the fine zone empty (the SPH zone)

@@ -171,6 +171,8 @@ OdeImpactOutcome simulate_ode_impact(const MaterialData& target, const ErodentSp
   im.rebound_speed_m_s = out.stopped_in_target ? 0.0 : std::hypot(vx, vz);
   im.rebound_angle_deg = out.stopped_in_target ? 0.0 : std::atan2(vz, vx) * 180.0 / M_PI;
   out.max_contact_radius_m = max_radius;
+  out.crater_x_min_m = x_min;
+  out.crater_x_max_m = x_max;
   return out;
 }
 

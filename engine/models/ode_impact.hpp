@@ -22,6 +22,7 @@ struct OdeImpactOutcome {
   std::string diagnostics;
   ImpactResult impact;              // mass_loss_kg is left 0 here
   double max_contact_radius_m = 0;
+  double crater_x_min_m = 0, crater_x_max_m = 0;  // contact footprint along x, first contact at x = 0
   long steps = 0;
   bool stopped_in_target = false;   // true: came to rest (no rebound)
 };

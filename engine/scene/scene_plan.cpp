@@ -1,0 +1,83 @@
+#include "scene/scene_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "models/ode_impact.hpp"
+
+namespace erosion {
+
+namespace {
+
+double whole_spacings(double length, double s) { return std::max(3.0, std::ceil(length / s - 1e-9)) * s; }
+
+}  // namespace
+
+double p_wave_speed(const MaterialData& m) {
+  const double rho = m.density_kg_m3, c0 = m.eos.C0_m_s, G = m.elastic.shear_modulus_pa;
+  return std::sqrt((rho * c0 * c0 + 4.0 * G / 3.0) / rho);
+}
+
+ScenePlan plan_scene(const CaseSpec& spec) {
+  const SphParams& sp = spec.model.sph;
+  const FeParams& fp = spec.model.fe;
+  const double s = sp.spacing_m;
+  ScenePlan plan;
+  plan.wave_speed_m_s = p_wave_speed(spec.material);
+
+  // One impact on the ODE tier: its footprint along x and its depth.
+  const OdeImpactOutcome crater =
+      simulate_ode_impact(spec.material, spec.erodent, spec.model.ode, spec.velocity_m_s, spec.angle_deg);
+  if (!crater.ok) throw std::runtime_error("scene: the ODE crater estimate failed: " + crater.diagnostics);
+  // Contact time: the ODE loading time of the normal velocity component,
+  // doubled for the elastic unloading the rigid-plastic ODE leaves out
+  // (sph-fe at 75 m/s, 20 um: 0.76-1.06 us over 30-90 deg against 1.0 us).
+  const double vn = spec.velocity_m_s * std::sin(spec.angle_deg * M_PI / 180.0);
+  const OdeImpactOutcome normal = simulate_ode_impact(spec.material, spec.erodent, spec.model.ode, vn, 90.0);
+  if (!normal.ok) throw std::runtime_error("scene: the ODE contact-time estimate failed: " + normal.diagnostics);
+  plan.contact_time_s = 2.0 * normal.impact.contact_duration_s;
+
+  const double a = crater.max_contact_radius_m;
+  const double spread = spec.impacts.pattern == ImpactPattern::footprint ? spec.impacts.footprint_radius_m : 0.0;
+  // The lip and its pile-up lie just outside the contact radius: half a radius of margin, at least 3 spacings.
+  const double margin = std::max(3.0 * s, 0.5 * a);
+  if (fp.zone_half_width_m > 0) {
+    plan.zone_half_width_x_m = plan.zone_half_width_y_m = whole_spacings(fp.zone_half_width_m, s);
+  } else {
+    plan.aim_shift_x_m = -0.5 * (crater.crater_x_min_m + crater.crater_x_max_m);
+    plan.zone_half_width_x_m =
+        whole_spacings(0.5 * (crater.crater_x_max_m - crater.crater_x_min_m) + spread + margin, s);
+    plan.zone_half_width_y_m = whole_spacings(a + spread + margin, s);
+  }
+  // Depth: repeated impacts deepen the crater (measured: about 1.35x after two), so twice the ODE depth.
+  plan.zone_depth_m = fp.zone_depth_m > 0 ? whole_spacings(fp.zone_depth_m, s)
+                                          : whole_spacings(2.0 * crater.impact.crater_depth_m + 2.0 * s, s);
+
+  // Impacts follow each other without free flight: the last starts after N-1 contacts.
+  const double t_last = (spec.impacts.count - 1) * plan.contact_time_s;
+  plan.end_time_s = std::max(sp.end_time_factor * t_last, t_last + plan.contact_time_s);
+  const double guard = fp.clearance == WaveClearance::run ? plan.end_time_s : plan.contact_time_s;
+  const double reach = 0.5 * plan.wave_speed_m_s * guard;
+  const double zone_extent = std::max(plan.zone_half_width_x_m, plan.zone_half_width_y_m);
+  plan.block_half_width_m = sp.block_half_width_m > 0 ? sp.block_half_width_m : std::max(reach, zone_extent + 8.0 * s);
+  plan.block_depth_m = sp.block_depth_m > 0 ? sp.block_depth_m : std::max(reach, plan.zone_depth_m + 8.0 * s);
+  plan.clearance_time_s = 2.0 * std::min(plan.block_half_width_m, plan.block_depth_m) / plan.wave_speed_m_s;
+
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "zone %.0f x %.0f x %.0f um (%s), block %.2f x %.2f mm (%s), contact ~%.2f us, end ~%.2f us, "
+                "reflections back after %.2f us",
+                2e6 * plan.zone_half_width_x_m, 1e6 * plan.zone_half_width_y_m, 1e6 * plan.zone_depth_m,
+                fp.zone_half_width_m > 0 ? "given" : "ODE crater + margin", 1e3 * plan.block_half_width_m,
+                1e3 * plan.block_depth_m,
+                sp.block_half_width_m > 0 ? "given"
+                : fp.clearance == WaveClearance::run ? "no reflection before the run ends"
+                                                     : "no reflection within a contact",
+                1e6 * plan.contact_time_s, 1e6 * plan.end_time_s, 1e6 * plan.clearance_time_s);
+  plan.summary = buf;
+  return plan;
+}
+
+}  // namespace erosion
