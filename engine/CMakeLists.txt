@@ -15,6 +15,9 @@ add_library(erosion_engine
   sph/sph_solver.cpp
   sph/lattice.cpp
   scene/discrete_impacts.cpp
+  scene/scene_plan.cpp
+  scene/case_outputs.cpp
+  scene/snapshot_builder.cpp
   fe/hex_mesh.cpp
   fe/fe_body.cpp
   coupling/tied_fe_body.cpp

@@ -1,5 +1,6 @@
 add_library(erosion_sweeps
   sweep_spec.cpp
+  resolution_presets.cpp
   expand.cpp
   executor.cpp
   h5_util.cpp
@@ -9,6 +10,7 @@ add_library(erosion_sweeps
   results_writer.cpp
   run_sweep.cpp
   progress.cpp
+  snapshot_writer.cpp
   report.cpp
   checks.cpp
 )

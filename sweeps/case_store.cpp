@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kFormat = "erosion-case/2";
+constexpr const char* kFormat = "erosion-case/3";
 
 template <class F>
 std::vector<double> per_impact(const CaseResult& r, F field) {
@@ -29,6 +29,17 @@ void fsync_path(const std::string& path, bool directory) {
     ::fsync(fd);
     ::close(fd);
   }
+}
+
+// The energy histories by dataset name.
+template <class H>
+auto energy_columns(H& e) {
+  return std::vector<std::pair<std::string, decltype(&e.total)>>{
+      {"kinetic_spheres_j", &e.kinetic_spheres}, {"kinetic_target_j", &e.kinetic_target},
+      {"internal_j", &e.internal},               {"contact_j", &e.contact},
+      {"viscous_j", &e.viscous},                 {"hourglass_j", &e.hourglass},
+      {"boundary_j", &e.boundary},               {"eroded_j", &e.eroded},
+      {"total_j", &e.total}};
 }
 
 }  // namespace
@@ -59,6 +70,12 @@ void write_case_group(H5::Group& g, const SweepCase& c, const CaseResult& r,
   write_attr(g, "hourglass_energy_ratio", r.hourglass_energy_ratio);
   write_attr(g, "particles", r.particles);
   write_attr(g, "elements", r.elements);
+  write_attr(g, "spacing_m", r.scene.spacing_m);
+  write_attr(g, "zone_half_width_x_m", r.scene.zone_half_width_x_m);
+  write_attr(g, "zone_half_width_y_m", r.scene.zone_half_width_y_m);
+  write_attr(g, "zone_depth_m", r.scene.zone_depth_m);
+  write_attr(g, "block_half_width_m", r.scene.block_half_width_m);
+  write_attr(g, "block_depth_m", r.scene.block_depth_m);
 
   std::vector<double> loss_mg, impacting_g;
   for (std::size_t i = 0; i < r.cumulative_mass_loss_kg.size(); ++i) {
@@ -70,7 +87,17 @@ void write_case_group(H5::Group& g, const SweepCase& c, const CaseResult& r,
   std::vector<double> detached_mg;
   for (double kg : r.cumulative_detached_mass_kg) detached_mg.push_back(kg * 1e6);
   write_vector(g, "cumulative_detached_mass_mg", detached_mg, "mg");
+  H5::Group pr = g.createGroup("profiles");
+  write_vector(pr, "crater_x_m", r.crater_profile_x_m, "m");
+  write_vector(pr, "crater_z_m", r.crater_profile_z_m, "m (surface height, < 0 below the original surface)");
+  write_vector(pr, "residual_depth_m", r.residual_depth_m, "m (below the original surface)");
+  write_vector(pr, "residual_sigma_x_pa", r.residual_sigma_x_pa, "Pa (tension positive)");
+  H5::Group en = g.createGroup("energy");
+  const EnergyHistory& e = r.energy;
+  write_vector(en, "time_s", e.time_s, "s");
+  for (const auto& [name, v] : energy_columns(e)) write_vector(en, name, *v, "J (whole target)");
   H5::Group im = g.createGroup("impacts");
+  write_vector(im, "contact_start_s", per_impact(r, [](auto& i) { return i.contact_start_s; }), "s");
   write_vector(im, "contact_duration_s", per_impact(r, [](auto& i) { return i.contact_duration_s; }), "s");
   write_vector(im, "peak_force_n", per_impact(r, [](auto& i) { return i.peak_force_n; }), "N");
   write_vector(im, "rebound_speed_m_s", per_impact(r, [](auto& i) { return i.rebound_speed_m_s; }), "m/s");
@@ -128,9 +155,21 @@ std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase
     r.hourglass_energy_ratio = read_attr_double(g, "hourglass_energy_ratio");
     r.particles = read_attr_int(g, "particles");
     r.elements = read_attr_int(g, "elements");
+    r.scene = {read_attr_double(g, "zone_half_width_x_m"), read_attr_double(g, "zone_half_width_y_m"),
+               read_attr_double(g, "zone_depth_m"),        read_attr_double(g, "block_half_width_m"),
+               read_attr_double(g, "block_depth_m"),       read_attr_double(g, "spacing_m")};
+    H5::Group pr = g.openGroup("profiles");
+    r.crater_profile_x_m = read_vector(pr, "crater_x_m");
+    r.crater_profile_z_m = read_vector(pr, "crater_z_m");
+    r.residual_depth_m = read_vector(pr, "residual_depth_m");
+    r.residual_sigma_x_pa = read_vector(pr, "residual_sigma_x_pa");
+    H5::Group en = g.openGroup("energy");
+    r.energy.time_s = read_vector(en, "time_s");
+    for (auto& [name, v] : energy_columns(r.energy)) *v = read_vector(en, name);
     for (double mg : read_vector(g, "cumulative_detached_mass_mg")) r.cumulative_detached_mass_kg.push_back(mg * 1e-6);
     for (double mg : read_vector(g, "cumulative_mass_loss_mg")) r.cumulative_mass_loss_kg.push_back(mg * 1e-6);
     H5::Group im = g.openGroup("impacts");
+    const auto start = read_vector(im, "contact_start_s");
     const auto dur = read_vector(im, "contact_duration_s"), force = read_vector(im, "peak_force_n"),
                reb = read_vector(im, "rebound_speed_m_s"), ang = read_vector(im, "rebound_angle_deg"),
                depth = read_vector(im, "crater_depth_m"), len = read_vector(im, "crater_length_m"),
@@ -139,6 +178,7 @@ std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase
                indent = read_vector(im, "max_indentation_m");
     for (std::size_t i = 0; i < dur.size(); ++i) {
       ImpactResult x;
+      x.contact_start_s = i < start.size() ? start[i] : kNotComputed;
       x.contact_duration_s = dur[i];
       x.peak_force_n = force[i];
       x.rebound_speed_m_s = reb[i];

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
@@ -11,6 +12,10 @@
 #include <thread>
 
 #include "api/run_case.hpp"
+#include "sweeps/snapshot_writer.hpp"
+
+#include <H5Cpp.h>
+#include <memory>
 
 namespace erosion {
 
@@ -26,13 +31,37 @@ PoolLayout plan_pool(int cores, int requested_jobs, std::size_t case_count) {
 
 namespace {
 
-class StopObserver : public Observer {
+class CaseObserver : public Observer {
  public:
-  explicit StopObserver(const std::atomic<bool>& stop) : stop_(stop) {}
+  CaseObserver(const std::atomic<bool>& stop, std::mutex& print, const SnapshotOptions& snapshots)
+      : stop_(stop), print_(print), snapshots_(snapshots) {}
+  void start(const std::string& case_id) {
+    id_ = case_id;
+    writer_.reset();
+  }
   bool cancelled() const override { return stop_.load(); }
+  void note(const std::string& line) override {
+    std::lock_guard<std::mutex> lock(print_);
+    std::fprintf(stderr, "  %s: %s\n", id_.c_str(), line.c_str());
+  }
+  double snapshot_interval_s() const override { return snapshots_.interval_s; }
+  void snapshot(const Snapshot& s) override {
+    try {
+      if (!writer_) writer_ = std::make_unique<SnapshotWriter>(snapshots_.dir, id_);
+      writer_->write(s);
+    } catch (const std::exception& e) {  // a snapshot lost is reported, the case goes on
+      note(std::string("snapshot ") + std::to_string(s.index) + " not written: " + e.what());
+    } catch (const H5::Exception& e) {
+      note(std::string("snapshot ") + std::to_string(s.index) + " not written: " + e.getDetailMsg());
+    }
+  }
 
  private:
   const std::atomic<bool>& stop_;
+  std::mutex& print_;
+  const SnapshotOptions& snapshots_;
+  std::string id_;
+  std::unique_ptr<SnapshotWriter> writer_;
 };
 
 // Test hook: EROSION_TEST_CASE_DELAY_MS slows every case, so that tests can
@@ -46,7 +75,7 @@ int test_case_delay_ms() {
 
 void ThreadPoolExecutor::run(const std::vector<const CaseSpec*>& cases, const OnDone& on_done) {
   std::atomic<std::size_t> next{0};
-  std::mutex mu;
+  std::mutex mu, print;
   std::condition_variable cv;
   std::deque<std::pair<std::size_t, CaseResult>> finished;
   int running = layout_.workers;
@@ -54,12 +83,13 @@ void ThreadPoolExecutor::run(const std::vector<const CaseSpec*>& cases, const On
 
   auto worker = [&] {
     omp_set_num_threads(layout_.threads_per_case);
-    StopObserver observer(stop_);
+    CaseObserver observer(stop_, print, snapshots_);
     for (;;) {
       if (stop_.load()) break;
       const std::size_t i = next.fetch_add(1);
       if (i >= cases.size()) break;
       if (delay > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay));
+      observer.start(cases[i]->id);
       CaseResult r = run_case(*cases[i], observer);
       if (stop_.load()) break;  // cancelled or interrupted: not a result
       std::lock_guard<std::mutex> lock(mu);

@@ -4,6 +4,7 @@
 // batch-shard executor plugs in behind the same interface.
 #include <atomic>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "api/case_result.hpp"
@@ -26,15 +27,23 @@ struct PoolLayout {
 // Divides `cores` between cases and threads so that workers * threads <= cores.
 PoolLayout plan_pool(int cores, int requested_jobs, std::size_t case_count);
 
+// ParaView snapshots, written by the worker that runs the case (snapshot_writer.hpp).
+struct SnapshotOptions {
+  std::string dir;        // the sweep's output directory
+  double interval_s = 0;  // 0: none
+};
+
 class ThreadPoolExecutor : public Executor {
  public:
   // `stop` is polled: once set, no new case starts and running ones are cancelled.
-  ThreadPoolExecutor(PoolLayout layout, const std::atomic<bool>& stop) : layout_(layout), stop_(stop) {}
+  ThreadPoolExecutor(PoolLayout layout, const std::atomic<bool>& stop, SnapshotOptions snapshots = {})
+      : layout_(layout), stop_(stop), snapshots_(std::move(snapshots)) {}
   void run(const std::vector<const CaseSpec*>& cases, const OnDone& on_done) override;
 
  private:
   PoolLayout layout_;
   const std::atomic<bool>& stop_;
+  SnapshotOptions snapshots_;
 };
 
 }  // namespace erosion

@@ -56,6 +56,11 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
       model["params"].update({{"zone_half_width_m", f.zone_half_width_m}, {"zone_depth_m", f.zone_depth_m},
                               {"growth_ratio", f.growth_ratio}, {"absorbing", f.absorbing},
                               {"hourglass", f.hourglass}, {"bulk_q1", f.bulk_q1}, {"bulk_q2", f.bulk_q2}});
+      // Planned sizes: the rule that plans them is part of the case.
+      if (q.block_half_width_m == 0 || q.block_depth_m == 0)
+        model["params"]["wave_clearance"] = f.clearance == WaveClearance::run ? "run" : "contact";
+      if (q.block_half_width_m == 0 || q.block_depth_m == 0 || f.zone_half_width_m == 0 || f.zone_depth_m == 0)
+        model["params"]["scene_rules"] = "scene-plan/1";
     }
   }
   json impacts = {{"count", s.impacts.count},

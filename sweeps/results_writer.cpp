@@ -33,6 +33,15 @@ const char* mass_loss_measure(Tier t) {
   return "";
 }
 
+// Where a profile lives: the case file and its two datasets (null if the tier has none).
+json profile_ref(const std::string& id, std::size_t points, const char* along, const char* value) {
+  if (points == 0) return nullptr;
+  return {{"file", "cases/" + id + ".h5"},
+          {"along", std::string("/profiles/") + along},
+          {"value", std::string("/profiles/") + value},
+          {"points", points}};
+}
+
 json table_json(const RateTable& t) {
   json rows = json::array();
   for (std::size_t ia = 0; ia < t.angles_deg.size(); ++ia) {
@@ -123,7 +132,8 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
     for (double kg : r.cumulative_mass_loss_kg) loss.push_back(kg * 1e6);
     for (double kg : r.cumulative_detached_mass_kg) detached.push_back(kg * 1e6);
     for (const auto& im : r.impacts)
-      impacts.push_back({{"contact_duration_s", num(im.contact_duration_s)},
+      impacts.push_back({{"contact_start_s", num(im.contact_start_s)},
+                         {"contact_duration_s", num(im.contact_duration_s)},
                          {"peak_force_n", num(im.peak_force_n)},
                          {"rebound_speed_m_s", num(im.rebound_speed_m_s)},
                          {"rebound_angle_deg", num(im.rebound_angle_deg)},
@@ -150,7 +160,15 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
                       {"energy_balance_error", num(r.energy_balance_error)},
                       {"energy_transfer_error", num(r.energy_transfer_error)},
                       {"hourglass_energy_ratio", num(r.hourglass_energy_ratio)},
-                      {"model_size", {{"particles", r.particles}, {"elements", r.elements}, {"steps", r.steps}}},
+                      {"model_size", {{"particles", r.particles}, {"elements", r.elements}, {"steps", r.steps},
+                                      {"spacing_m", num(r.scene.spacing_m)},
+                                      {"zone_half_width_x_m", num(r.scene.zone_half_width_x_m)},
+                                      {"zone_half_width_y_m", num(r.scene.zone_half_width_y_m)},
+                                      {"zone_depth_m", num(r.scene.zone_depth_m)},
+                                      {"block_half_width_m", num(r.scene.block_half_width_m)},
+                                      {"block_depth_m", num(r.scene.block_depth_m)}}},
+                      {"crater_profile", profile_ref(cases[i].spec.id, r.crater_profile_x_m.size(), "crater_x_m", "crater_z_m")},
+                      {"residual_stress_profile", profile_ref(cases[i].spec.id, r.residual_depth_m.size(), "residual_depth_m", "residual_sigma_x_pa")},
                       {"case_file", "cases/" + cases[i].spec.id + ".h5"}});
   }
   const RateTable table = build_table(spec, cases, rates);

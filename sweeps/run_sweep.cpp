@@ -52,7 +52,7 @@ RunOutcome run_sweep(const SweepSpec& spec, const std::string& out_dir, const Ru
                  spec.name.c_str(), cases.size(), mine.size(), todo.size(), layout.workers,
                  layout.threads_per_case);
   Progress progress(mine.size(), reused, opt.progress_terminal);
-  ThreadPoolExecutor pool(layout, stop);
+  ThreadPoolExecutor pool(layout, stop, {out_dir, spec.output.snapshot_interval_s});
   pool.run(todo, [&](std::size_t k, const CaseResult& r) {
     const SweepCase& c = cases[todo_index[k]];
     write_case_file(out_dir, c, r, code_version());

@@ -9,6 +9,7 @@
 
 #include "io/json_reader.hpp"
 #include "io/material_json.hpp"
+#include "sweeps/resolution_presets.hpp"
 
 namespace erosion {
 
@@ -100,35 +101,52 @@ ModelSpec parse_model(JsonObjectReader& root) {
   if (is_discrete(out.tier)) {
     auto p = mo.object("params");
     SphParams& q = out.sph;
-    q.spacing_m = p.positive("spacing_m");
-    q.block_half_width_m = p.positive("block_half_width_m");
-    q.block_depth_m = p.positive("block_depth_m");
-    if (q.block_half_width_m < 4 * q.spacing_m)
+    FeParams& f = out.fe;
+    const bool meshed = out.tier != Tier::sph;
+    const ResolutionPreset* preset = nullptr;
+    if (p.has("resolution")) {
+      std::vector<std::string> names;
+      for (const auto& r : resolution_presets()) names.push_back(r.name);
+      const std::string name = p.one_of("resolution", names);
+      if (!meshed) throw InputError(p.pointer("resolution"), "is for the fe and sph-fe tiers (sph: give spacing_m)");
+      preset = find_resolution_preset(name);
+    }
+    q.spacing_m = preset ? p.positive_or("spacing_m", preset->spacing_m) : p.positive("spacing_m");
+    // fe and sph-fe: the scene builder plans the block and the zone sizes left out.
+    q.block_half_width_m = meshed ? p.positive_or("block_half_width_m", 0.0) : p.positive("block_half_width_m");
+    q.block_depth_m = meshed ? p.positive_or("block_depth_m", 0.0) : p.positive("block_depth_m");
+    if (q.block_half_width_m > 0 && q.block_half_width_m < 4 * q.spacing_m)
       throw InputError(p.pointer("block_half_width_m"), "must be at least 4 x spacing_m");
-    if (q.block_depth_m < 6 * q.spacing_m)
+    if (q.block_depth_m > 0 && q.block_depth_m < 6 * q.spacing_m)
       throw InputError(p.pointer("block_depth_m"), "must be at least 6 x spacing_m (two held layers below the impact)");
-    if (out.tier == Tier::sph) {
+    if (!meshed) {
       const double count = 2.0 * q.block_half_width_m * 2.0 * q.block_half_width_m * q.block_depth_m /
                            (q.spacing_m * q.spacing_m * q.spacing_m);
       if (count > 5e7) throw InputError(p.pointer("spacing_m"), "gives more than 5e7 particles in the block");
     } else {
-      FeParams& f = out.fe;
-      f.zone_half_width_m = p.positive("zone_half_width_m");
-      f.zone_depth_m = p.positive("zone_depth_m");
-      if (f.zone_half_width_m > q.block_half_width_m)
+      f.zone_half_width_m = p.positive_or("zone_half_width_m", 0.0);
+      f.zone_depth_m = p.positive_or("zone_depth_m", 0.0);
+      if (f.zone_half_width_m > 0 && q.block_half_width_m > 0 && f.zone_half_width_m > q.block_half_width_m)
         throw InputError(p.pointer("zone_half_width_m"), "must not exceed block_half_width_m");
-      if (f.zone_depth_m > q.block_depth_m) throw InputError(p.pointer("zone_depth_m"), "must not exceed block_depth_m");
-      if (f.zone_half_width_m < 3 * q.spacing_m)
+      if (f.zone_depth_m > 0 && q.block_depth_m > 0 && f.zone_depth_m > q.block_depth_m)
+        throw InputError(p.pointer("zone_depth_m"), "must not exceed block_depth_m");
+      if (f.zone_half_width_m > 0 && f.zone_half_width_m < 3 * q.spacing_m)
         throw InputError(p.pointer("zone_half_width_m"), "must be at least 3 x spacing_m");
-      if (f.zone_depth_m < 3 * q.spacing_m) throw InputError(p.pointer("zone_depth_m"), "must be at least 3 x spacing_m");
+      if (f.zone_depth_m > 0 && f.zone_depth_m < 3 * q.spacing_m)
+        throw InputError(p.pointer("zone_depth_m"), "must be at least 3 x spacing_m");
       const double count = 2.0 * f.zone_half_width_m * 2.0 * f.zone_half_width_m * f.zone_depth_m /
                            (q.spacing_m * q.spacing_m * q.spacing_m);
       if (count > 5e7) throw InputError(p.pointer("spacing_m"), "gives more than 5e7 particles or elements in the zone");
-      f.growth_ratio = p.in_range_or("growth_ratio", 1.0, 3.0, f.growth_ratio);
+      if (q.spacing_m < 0.5e-6) throw InputError(p.pointer("spacing_m"), "must be at least 0.5e-6 m");
+      f.growth_ratio = p.in_range_or("growth_ratio", 1.0, 3.0, preset ? preset->growth_ratio : f.growth_ratio);
       f.absorbing = p.boolean_or("absorbing", f.absorbing);
       f.hourglass = p.in_range_or("hourglass", 0.0, 0.5, f.hourglass);
       f.bulk_q1 = p.in_range_or("bulk_q1", 0.0, 5.0, f.bulk_q1);
       f.bulk_q2 = p.in_range_or("bulk_q2", 0.0, 1.0, f.bulk_q2);
+      const std::string fallback =
+          preset && preset->clearance == WaveClearance::contact ? "contact" : "run";
+      f.clearance = p.one_of_or("wave_clearance", {"run", "contact"}, fallback) == "run" ? WaveClearance::run
+                                                                                       : WaveClearance::contact;
     }
     q.half_model = p.boolean_or("half_model", q.half_model);
     q.cfl = p.in_range_or("cfl", 0.01, 1.0, q.cfl);
@@ -250,6 +268,11 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
       }
     }
     s.output.plots = out.boolean_or("plots", true);
+    if (out.has("snapshot_interval_s")) {
+      s.output.snapshot_interval_s = out.positive("snapshot_interval_s");
+      if (!is_discrete(s.model.tier))
+        throw InputError(out.pointer("snapshot_interval_s"), "is for the sph, fe and sph-fe tiers");
+    }
     out.finish();
   }
   if (root.has("checks")) s.checks = parse_checks(root.raw("checks"), root.pointer("checks"));

@@ -14,6 +14,7 @@ namespace erosion {
 struct OutputOptions {
   std::vector<Tier> compare_tiers;  // closed forms drawn beside the chosen tier
   bool plots = true;
+  double snapshot_interval_s = 0;  // ParaView snapshots of the discretised tiers; 0: none
 };
 
 struct SweepSpec {

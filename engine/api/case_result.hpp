@@ -14,6 +14,7 @@ const char* status_name(CaseStatus s);
 bool status_from_name(const std::string& name, CaseStatus& out);
 
 struct ImpactResult {
+  double contact_start_s = kNotComputed;     // time of first contact in the run
   double contact_duration_s = kNotComputed;
   double peak_force_n = kNotComputed;
   double rebound_speed_m_s = kNotComputed;
@@ -24,6 +25,19 @@ struct ImpactResult {
   double max_indentation_m = kNotComputed;  // deepest sphere bottom below the original surface
   double mass_loss_kg = 0;                  // target mass removed by this impact
   double offset_x_m = 0, offset_y_m = 0;    // aim point on the surface
+};
+
+// Energies through a run [J], for the whole target (a half model's doubled).
+struct EnergyHistory {
+  std::vector<double> time_s, kinetic_spheres, kinetic_target, internal, contact, viscous, hourglass, boundary,
+      eroded, total;
+};
+
+// The geometry a discretised case ran on (planned or given).
+struct SceneSize {
+  double zone_half_width_x_m = kNotComputed, zone_half_width_y_m = kNotComputed, zone_depth_m = kNotComputed;
+  double block_half_width_m = kNotComputed, block_depth_m = kNotComputed;
+  double spacing_m = kNotComputed;
 };
 
 struct CaseResult {
@@ -41,6 +55,13 @@ struct CaseResult {
   double energy_transfer_error = kNotComputed;     // (target's gain - spheres' loss) / spheres' loss, at the end
   double hourglass_energy_ratio = kNotComputed;    // FE hourglass dissipation / FE internal energy, at the end
   long long particles = 0, elements = 0;
+  SceneSize scene;
+  // At the end of the run: the surface height along the track (y = 0; z < 0
+  // below the original surface) and sigma_x along the vertical under the
+  // deepest point of the crater (tension positive).
+  std::vector<double> crater_profile_x_m, crater_profile_z_m;
+  std::vector<double> residual_depth_m, residual_sigma_x_pa;
+  EnergyHistory energy;
 };
 
 }  // namespace erosion

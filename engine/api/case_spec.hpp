@@ -42,8 +42,8 @@ struct OdeParams {
 // SPH tier: a target block made wholly of SPH particles (sph/ and scene/).
 struct SphParams {
   double spacing_m = 0;             // particle spacing in the block
-  double block_half_width_m = 0;    // block spans [-w, w] in x (and y for a full model)
-  double block_depth_m = 0;         // block spans [-depth, 0] in z; its bottom two layers are held
+  double block_half_width_m = 0;    // block spans [-w, w] in x (and y for a full model); fe, sph-fe: 0 = planned
+  double block_depth_m = 0;         // block spans [-depth, 0] in z; sph: its bottom two layers are held
   bool half_model = true;           // symmetry plane y = 0 (needs every aim point on it)
   double cfl = 0.3;
   double smoothing_ratio = 1.2;
@@ -57,9 +57,12 @@ struct SphParams {
 // fe and sph-fe tiers: a graded hex8 block [-W, W] x [0, W] x [-D, 0] (the
 // SphParams block) with a fine zone under the impacts: uniform elements of
 // the spacing (fe), or an SPH zone tied to the mesh (sph-fe).
+// Sizes left at 0 are planned by the scene builder (scene/scene_plan.hpp).
+enum class WaveClearance { run, contact };
 struct FeParams {
-  double zone_half_width_m = 0;     // fine / SPH zone [-w, w] x [0, w] x [-d, 0]
-  double zone_depth_m = 0;
+  double zone_half_width_m = 0;     // fine / SPH zone [-w, w] x [0, w] x [-d, 0]; 0: planned
+  double zone_depth_m = 0;          // 0: planned
+  WaveClearance clearance = WaveClearance::run;  // planned block: no reflection back before the run / a contact ends
   double growth_ratio = 1.3;        // element size ratio outside the zone
   bool absorbing = true;            // dampers on the bottom and outer faces (else they are held)
   double hourglass = 0.1;           // viscous hourglass coefficient

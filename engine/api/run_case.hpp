@@ -3,13 +3,21 @@
 // only on its arguments, so many cases run at once in one process.
 #include "api/case_result.hpp"
 #include "api/case_spec.hpp"
+#include "api/snapshot.hpp"
+
+#include <string>
 
 namespace erosion {
 
 class Observer {
  public:
   virtual ~Observer() = default;
-  virtual bool cancelled() const { return false; }  // polled between impacts
+  virtual bool cancelled() const { return false; }  // polled during a run
+  virtual void note(const std::string&) {}          // a line for the user (model size before a long run)
+  // Snapshots of the discretised tiers: every interval (s) of simulated time,
+  // and at the start and end; 0: none.
+  virtual double snapshot_interval_s() const { return 0; }
+  virtual void snapshot(const Snapshot&) {}
 };
 
 CaseResult run_case(const CaseSpec& spec, Observer& observer);

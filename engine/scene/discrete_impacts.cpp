@@ -6,8 +6,12 @@
 #include <cstdio>
 
 #include <memory>
+#include <stdexcept>
 
 #include "api/impact_pattern.hpp"
+#include "scene/case_outputs.hpp"
+#include "scene/scene_plan.hpp"
+#include "scene/snapshot_builder.hpp"
 #include "coupling/tied_fe_body.hpp"
 #include "fe/fe_body.hpp"
 #include "sph/lattice.hpp"
@@ -20,36 +24,36 @@ namespace {
 using sph::RigidSphere;
 using sph::SphSolver;
 
-// Largest downward displacement of an intact particle of the original
-// surface layer, or of a live node of the original top face.
-double crater_depth(const sph::Particles& p, const fe::FeBody* body) {
-  double deepest = 0;
-  for (std::size_t i = 0; i < p.n_real; ++i)
-    if (p.top[i] && !p.mat.failed[i]) deepest = std::max(deepest, p.z0[i] - p.z[i]);
-  if (body)
-    for (std::size_t a = 0; a < body->nodes(); ++a)
-      if (body->mesh().z[a] == 0.0 && body->live_elements[a] > 0) deepest = std::max(deepest, -body->z[a]);
-  return deepest;
-}
-
-// The mesh of the fe and sph-fe tiers.
-// Zone sizes are rounded to whole spacings, so that particles fill the hole exactly.
-double whole_spacings(double length, double s) { return std::max(3.0, std::round(length / s)) * s; }
-
-fe::HexMesh target_mesh(const CaseSpec& spec, bool half) {
+// The mesh of the fe and sph-fe tiers (zone sizes are whole spacings, so
+// that particles fill the hole exactly).
+fe::HexMesh target_mesh(const CaseSpec& spec, const ScenePlan& plan, bool half) {
   const SphParams& sp = spec.model.sph;
   const FeParams& fp = spec.model.fe;
   fe::GradedBlockSpec g;
-  g.half_width = sp.block_half_width_m;
-  g.depth = sp.block_depth_m;
+  g.half_width = plan.block_half_width_m;
+  g.depth = plan.block_depth_m;
   g.half_model = half;
   g.fine_size = sp.spacing_m;
-  g.fine_half_width = whole_spacings(fp.zone_half_width_m, sp.spacing_m);
-  g.fine_depth = whole_spacings(fp.zone_depth_m, sp.spacing_m);
+  g.fine_half_width = plan.zone_half_width_x_m;
+  g.fine_half_width_y = plan.zone_half_width_y_m;
+  g.fine_depth = plan.zone_depth_m;
   g.growth = fp.growth_ratio;
   g.hole = spec.model.tier == Tier::sph_fe;
   g.absorbing_bottom = g.absorbing_sides = fp.absorbing;
   return fe::build_graded_block(g);
+}
+
+void record_energy(EnergyHistory& h, double t, const sph::EnergyLedger& e, double scale) {
+  h.time_s.push_back(t);
+  h.kinetic_spheres.push_back(scale * e.kinetic_spheres);
+  h.kinetic_target.push_back(scale * e.kinetic_target);
+  h.internal.push_back(scale * e.internal);
+  h.contact.push_back(scale * e.contact);
+  h.viscous.push_back(scale * (e.viscous + e.artificial_stress));
+  h.hourglass.push_back(scale * e.hourglass);
+  h.boundary.push_back(scale * e.boundary);
+  h.eroded.push_back(scale * e.eroded);
+  h.total.push_back(scale * e.total());
 }
 
 }  // namespace
@@ -64,7 +68,24 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
   model.heating = sp.heating;
   model.failure = sp.failure;
 
-  const auto offsets = impact_offsets(spec.impacts);
+  const Tier tier = spec.model.tier;
+  ScenePlan plan;
+  try {
+    plan = plan_scene(spec);
+  } catch (const std::exception& e) {
+    r.status = CaseStatus::failed;
+    r.diagnostics = e.what();
+    return r;
+  }
+  if (tier == Tier::sph) {  // the block is the zone, as the spec gives it
+    plan.zone_half_width_x_m = plan.zone_half_width_y_m = plan.block_half_width_m = sp.block_half_width_m;
+    plan.zone_depth_m = plan.block_depth_m = sp.block_depth_m;
+    plan.aim_shift_x_m = 0;
+    plan.clearance_time_s = 2.0 * std::min(sp.block_half_width_m, sp.block_depth_m) / plan.wave_speed_m_s;
+    plan.summary = "sph block as given";
+  }
+  auto offsets = impact_offsets(spec.impacts);
+  for (auto& o : offsets) o.first += plan.aim_shift_x_m;
   bool half = sp.half_model;
   for (const auto& o : offsets)
     if (o.second != 0.0) half = false;
@@ -81,7 +102,6 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
   opt.friction = sp.friction_coefficient;
   SphSolver solver(model, opt);
   const double s = sp.spacing_m;
-  const Tier tier = spec.model.tier;
   std::unique_ptr<fe::FeBody> mesh_body;
   std::unique_ptr<coupling::TiedFeBody> tie;
   if (tier == Tier::sph) {
@@ -93,14 +113,22 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     fo.hourglass = fp.hourglass;
     fo.bulk_q1 = fp.bulk_q1;
     fo.bulk_q2 = fp.bulk_q2;
-    mesh_body = std::make_unique<fe::FeBody>(model, fo, target_mesh(spec, half));
+    fe::HexMesh mesh;
+    try {
+      mesh = target_mesh(spec, plan, half);
+    } catch (const std::exception& e) {
+      r.status = CaseStatus::failed;
+      r.diagnostics = std::string("scene: ") + e.what();
+      return r;
+    }
+    mesh_body = std::make_unique<fe::FeBody>(model, fo, std::move(mesh));
     if (!fp.absorbing)  // without dampers the bottom is held
       for (std::size_t a = 0; a < mesh_body->nodes(); ++a)
-        if (mesh_body->z[a] <= -sp.block_depth_m * (1 - 1e-12)) mesh_body->fixed[a] = fe::kNodeFixX | fe::kNodeFixY | fe::kNodeFixZ;
+        if (mesh_body->z[a] <= -plan.block_depth_m * (1 - 1e-12)) mesh_body->fixed[a] = fe::kNodeFixX | fe::kNodeFixY | fe::kNodeFixZ;
     tie = std::make_unique<coupling::TiedFeBody>(*mesh_body, half, 1.0, sp.friction_coefficient);
     if (tier == Tier::sph_fe) {
-      const double w = whole_spacings(fp.zone_half_width_m, s), d = whole_spacings(fp.zone_depth_m, s);
-      sph::fill_box(solver.particles(), model, s, {-w, w, half ? 0.0 : -w, w, -d, 0.0});
+      const double wx = plan.zone_half_width_x_m, wy = plan.zone_half_width_y_m, d = plan.zone_depth_m;
+      sph::fill_box(solver.particles(), model, s, {-wx, wx, half ? 0.0 : -wy, wy, -d, 0.0});
       tie->tie(solver.particles(), 0.75 * s);
     }
     solver.attach(tie.get());
@@ -111,6 +139,18 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     return (solver.failed_mass() + (mesh_body ? mesh_body->eroded_mass() : 0.0)) * (half ? 2.0 : 1.0);
   };
 
+  // The search range of the crater measures: the zone and a few spacings around it.
+  auto view = [&](const std::vector<std::uint8_t>& on_target) {
+    TargetView v;
+    v.particles = &solver.particles();
+    v.attached = &on_target;
+    v.body = mesh_body.get();
+    v.spacing = s;
+    v.x_lo = -plan.zone_half_width_x_m - 4 * s;
+    v.x_hi = plan.zone_half_width_x_m + 4 * s;
+    v.y_hi = plan.zone_half_width_y_m + 4 * s;
+    return v;
+  };
   const double R = spec.erodent.radius_m(), V = spec.velocity_m_s;
   const double a = spec.angle_deg * M_PI / 180.0;
   const double ux = std::cos(a), uz = -std::sin(a);
@@ -131,6 +171,27 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
 
   std::size_t current = launch(0);
   solver.initialize();
+  r.scene = {plan.zone_half_width_x_m, plan.zone_half_width_y_m, plan.zone_depth_m,
+             plan.block_half_width_m, plan.block_depth_m, s};
+  const double scale = half ? 2.0 : 1.0;
+  const long long expected_steps =
+      plan.end_time_s > 0 ? static_cast<long long>(plan.end_time_s / solver.dt()) : 0;
+  {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "model: %lld particles, %lld elements, dt %.3g ns, ~%lld steps; ", r.particles,
+                  r.elements, 1e9 * solver.dt(), expected_steps);
+    observer.note(buf + plan.summary);
+  }
+  const long long sample_every = std::max(1LL, expected_steps / 400);
+  record_energy(r.energy, solver.time(), solver.energy(), scale);
+  const double snapshot_dt = observer.snapshot_interval_s();
+  int snapshots = 0;
+  double next_snapshot = 0;
+  auto take_snapshot = [&] {
+    observer.snapshot(build_snapshot(snapshots++, solver.time(), solver.particles(), mesh_body.get(), solver.spheres()));
+    next_snapshot = solver.time() + snapshot_dt;
+  };
+  if (snapshot_dt > 0) take_snapshot();
   // A bound on the run: far beyond any contact (Hertz-like duration x 50 per impact).
   const double t_contact_scale = 10.0 * R / V;
   const double t_max = 50.0 * t_contact_scale * offsets.size();
@@ -140,6 +201,8 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
   while (true) {
     const sph::StepStatus st = solver.step();
     worst_error = std::max(worst_error, std::fabs(solver.energy().balance_error()));
+    if (solver.steps() % sample_every == 0) record_energy(r.energy, solver.time(), solver.energy(), scale);
+    if (snapshot_dt > 0 && solver.time() >= next_snapshot) take_snapshot();
     if (!st.ok) {
       r.status = CaseStatus::unstable;
       char buf[160];
@@ -158,6 +221,7 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     const bool departed = b.touched && !b.in_contact && (b.vz > 0 || solver.time() > b.last_contact_time + t_contact_scale);
     if (departed && impacts_done == current) {
       ImpactResult im;
+      im.contact_start_s = b.first_contact_time;
       im.contact_duration_s = b.last_contact_time - b.first_contact_time;
       im.peak_force_n = b.peak_force;
       im.rebound_speed_m_s = std::sqrt(b.vx * b.vx + b.vy * b.vy + b.vz * b.vz);
@@ -168,7 +232,7 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
       const double failed = lost_mass();
       im.mass_loss_kg = failed - prev_failed;
       prev_failed = failed;
-      im.crater_depth_m = crater_depth(solver.particles(), mesh_body.get());
+      im.crater_depth_m = crater_depth(view(solver.attached()));
       r.impacts.push_back(im);
       r.cumulative_mass_loss_kg.push_back(failed);
       r.cumulative_detached_mass_kg.push_back(solver.detached_mass() * (half ? 2.0 : 1.0));
@@ -195,7 +259,28 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     if (mesh_body && mesh_body->internal_energy() > 0)
       r.hourglass_energy_ratio = mesh_body->energy().hourglass / mesh_body->internal_energy();
   }
-  r.crater_depth_m = crater_depth(solver.particles(), mesh_body.get());
+  record_energy(r.energy, solver.time(), solver.energy(), scale);
+  if (snapshot_dt > 0) take_snapshot();  // the last state, also of a case that went unstable
+  if (r.status == CaseStatus::ok) {
+    const std::vector<std::uint8_t> on_target = solver.attached();
+    const TargetView v = view(on_target);
+    r.crater_depth_m = crater_depth(v);
+    crater_profile(v, r.crater_profile_x_m, r.crater_profile_z_m);
+    double x_deepest = 0, z_deepest = 0;
+    for (std::size_t i = 0; i < r.crater_profile_x_m.size(); ++i)
+      if (r.crater_profile_z_m[i] < z_deepest) {
+        z_deepest = r.crater_profile_z_m[i];
+        x_deepest = r.crater_profile_x_m[i];
+      }
+    residual_stress_profile(v, x_deepest, r.residual_depth_m, r.residual_sigma_x_pa);
+    if (solver.time() > plan.clearance_time_s) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "run ended at %.3g us, after waves reflected off the outer faces could return (%.3g us); ",
+                    1e6 * solver.time(), 1e6 * plan.clearance_time_s);
+      r.diagnostics += buf;
+    }
+  }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -554,8 +554,9 @@ double SphSolver::failed_mass() const {
   return m;
 }
 
-double SphSolver::detached_mass() const {
-  // Union-find over bonds shorter than 1.5 spacings between intact particles.
+std::vector<std::uint8_t> SphSolver::attached() const {
+  // Union-find over bonds shorter than 1.5 spacings between intact particles;
+  // the largest cluster is the target.
   const std::size_t n = p_.n_real;
   std::vector<std::int32_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -577,14 +578,22 @@ double SphSolver::detached_mass() const {
     }
   }
   std::vector<double> mass(n, 0.0);
-  double intact = 0;
   for (std::size_t i = 0; i < n; ++i)
-    if (!p_.mat.failed[i]) {
-      mass[find(static_cast<std::int32_t>(i))] += p_.mass[i];
-      intact += p_.mass[i];
-    }
-  const double largest = n ? *std::max_element(mass.begin(), mass.end()) : 0.0;
-  return intact - largest;
+    if (!p_.mat.failed[i]) mass[find(static_cast<std::int32_t>(i))] += p_.mass[i];
+  const std::int32_t target =
+      n ? static_cast<std::int32_t>(std::max_element(mass.begin(), mass.end()) - mass.begin()) : 0;
+  std::vector<std::uint8_t> out(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = !p_.mat.failed[i] && find(static_cast<std::int32_t>(i)) == target;
+  return out;
+}
+
+double SphSolver::detached_mass() const {
+  const std::vector<std::uint8_t> on_target = attached();
+  double m = 0;
+  for (std::size_t i = 0; i < p_.n_real; ++i)
+    if (!p_.mat.failed[i] && !on_target[i]) m += p_.mass[i];
+  return m;
 }
 
 void SphSolver::total_momentum(double out[3]) const {

@@ -69,6 +69,8 @@ class SphSolver {
   double failed_mass() const;
   // Intact mass not connected (bonds shorter than 1.5 spacings) to the largest intact body.
   double detached_mass() const;
+  // Per real particle: 1 if intact and connected to the target (the largest intact cluster).
+  std::vector<std::uint8_t> attached() const;
   // Momentum of particles + spheres.
   void total_momentum(double out[3]) const;
 
