@@ -9,7 +9,16 @@ and writes into DIR/plots/:
                                 fitted E = k V^N lines
   cumulative_mass_loss.png      mass loss vs impacting mass near 30 and 90 deg
                                 (the reference study's Fig. 4)
-Run with Debian's /usr/bin/python3 (matplotlib, numpy).
+and, for the discretised tiers (profiles and histories from DIR/cases/*.h5):
+  crater_depth_vs_angle.png     crater depth after all impacts vs angle (Fig. 7)
+  crater_profiles.png           surface along the track at the end, per angle
+  residual_stress.png           sigma_x under the crater vs depth at the
+                                normal-most angle, per velocity (Fig. 8)
+  energy_history.png            energies vs time of one case (Fig. 9): the
+                                case given by --case ID, else the one nearest
+                                90 deg and 75 m/s
+Usage: plot_study.py DIR [--case ID]
+Run with Debian's /usr/bin/python3 (matplotlib, numpy, h5py).
 """
 import json
 import math
@@ -167,8 +176,11 @@ def plot_rate_vs_velocity(s, out, fits):
     pooled_txt = ""
     if pooled is not None:
         pooled_txt = f"\npooled over all angles: N = {pooled['N']:.2f} {ci_text(pooled)}, {pooled['points']} points"
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    if np.any(np.isfinite(values) & (values > 0)):
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+    else:
+        ax.text(0.5, 0.5, "no positive erosion rate: nothing to fit", transform=ax.transAxes, ha="center")
     ax.set_xticks(vels, [f"{v:g}" for v in vels])
     ax.minorticks_off()
     ax.set_xlabel("impact velocity V (m/s)")
@@ -221,6 +233,126 @@ def plot_cumulative_mass_loss(s, out):
     return save(fig, out / "cumulative_mass_loss.png")
 
 
+def ok_cases(s):
+    return [c for c in s["cases"] if c.get("status") == "ok"]
+
+
+def plot_crater_depth(s, out):
+    cases = ok_cases(s)
+    vels = sorted({float(c["velocity_m_s"]) for c in cases})
+    colours = velocity_colours(len(vels))
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for iv, v in enumerate(vels):
+        pts = sorted((float(c["angle_deg"]), c["crater_depth_m"]) for c in cases
+                     if float(c["velocity_m_s"]) == v and c.get("crater_depth_m") is not None)
+        if pts:
+            a, d = zip(*pts)
+            ax.plot(a, np.array(d) * 1e6, "o-", color=colours[iv], label=f"{v:g} m/s")
+    ax.set_xlabel("impact angle (deg)")
+    ax.set_ylabel("crater depth after all impacts (µm)")
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, title="velocity", title_fontsize=8)
+    ax.set_title(title(s, "crater depth vs impact angle"), fontsize=9)
+    fig.tight_layout()
+    return save(fig, out / "crater_depth_vs_angle.png")
+
+
+def read_profile(directory, ref):
+    import h5py  # only the discretised tiers need it
+    with h5py.File(Path(directory) / ref["file"], "r") as f:
+        return f[ref["along"]][:], f[ref["value"]][:]
+
+
+def profiled(s, key):
+    return [c for c in ok_cases(s) if c.get(key)]
+
+
+def plot_crater_profiles(s, directory, out):
+    cases = profiled(s, "crater_profile")
+    if not cases:
+        return None
+    vmax = max(float(c["velocity_m_s"]) for c in cases)
+    chosen = sorted((c for c in cases if float(c["velocity_m_s"]) == vmax), key=lambda c: c["angle_deg"])
+    colours = plt.cm.viridis(np.linspace(0.0, 0.9, max(len(chosen), 1)))
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for c, col in zip(chosen, colours):
+        x, z = read_profile(directory, c["crater_profile"])
+        ax.plot(x * 1e6, z * 1e6, "-", color=col, label=f"{c['angle_deg']:g}°")
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_xlabel("x along the track (µm)")
+    ax.set_ylabel("surface height (µm)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, title=f"{vmax:g} m/s, angle", title_fontsize=8)
+    ax.set_title(title(s, "crater profile along the track (y = 0) after all impacts"), fontsize=9)
+    fig.tight_layout()
+    return save(fig, out / "crater_profiles.png")
+
+
+def plot_residual_stress(s, directory, out):
+    cases = profiled(s, "residual_stress_profile")
+    if not cases:
+        return None
+    angle = max(float(c["angle_deg"]) for c in cases)
+    chosen = sorted((c for c in cases if float(c["angle_deg"]) == angle), key=lambda c: c["velocity_m_s"])
+    colours = velocity_colours(len(chosen))
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for c, col in zip(chosen, colours):
+        depth, sx = read_profile(directory, c["residual_stress_profile"])
+        ax.plot(sx / 1e6, depth * 1e6, "o-", ms=3, color=col, label=f"{c['velocity_m_s']:g} m/s")
+    ax.axvline(0, color="k", lw=0.5)
+    ax.set_ylim(RESIDUAL_DEPTH_SHOWN_UM, 0)  # the mesh below is coarse and the stress there small
+    ax.set_xlabel("residual σ_x (MPa, tension positive)")
+    ax.set_ylabel("depth below the original surface (µm)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, title=f"{angle:g}°, velocity", title_fontsize=8)
+    ax.set_title(title(s, f"residual σ_x under the crater after all impacts (top {RESIDUAL_DEPTH_SHOWN_UM} µm)"),
+                 fontsize=9)
+    fig.tight_layout()
+    return save(fig, out / "residual_stress.png")
+
+
+RESIDUAL_DEPTH_SHOWN_UM = 800
+
+ENERGY_CURVES = [("kinetic_spheres_j", "kinetic, spheres"), ("kinetic_target_j", "kinetic, target"),
+                 ("internal_j", "internal"), ("contact_j", "contact"), ("viscous_j", "viscous + art. stress"),
+                 ("hourglass_j", "hourglass"), ("boundary_j", "absorbed by the dampers"),
+                 ("eroded_j", "eroded"), ("total_j", "total")]
+
+
+def plot_energy_history(s, directory, out, case_id=None):
+    import h5py
+    cases = [c for c in s["cases"] if c.get("crater_profile") is not None or c.get("status") == "ok"]
+    if case_id is not None:
+        cases = [c for c in s["cases"] if c["id"] == case_id]
+        if not cases:
+            raise Malformed(f"no case with id {case_id}")
+    cases = [c for c in cases if c["tier"] in ("sph", "fe", "sph-fe")]
+    if not cases:
+        return None
+    c = min(cases, key=lambda c: (abs(float(c["angle_deg"]) - 90), abs(float(c["velocity_m_s"]) - 75)))
+    with h5py.File(Path(directory) / c["case_file"], "r") as f:
+        t = f["energy/time_s"][:]
+        curves = [(label, f["energy/" + key][:]) for key, label in ENERGY_CURVES]
+    fig, ax = plt.subplots(figsize=(8, 5))
+    for label, e in curves:
+        if np.nanmax(np.abs(e)) > 0:
+            ax.plot(t * 1e6, e * 1e3, "-", lw=2 if label == "total" else 1.2, label=label)
+    for im in c["impacts"]:
+        if im.get("contact_start_s") is not None:
+            ax.axvline(im["contact_start_s"] * 1e6, color="grey", lw=0.5, ls=":")
+    ax.set_xlabel("time (µs); dotted: first contact of each sphere")
+    ax.set_ylabel("energy, whole target (mJ)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    err = c.get("energy_balance_error")
+    ax.set_title(title(s, f"energies of {c['id']}") +
+                 (f"\nworst balance error {100 * err:.2f} % of the energy brought in" if err is not None else ""),
+                 fontsize=9)
+    fig.tight_layout()
+    return save(fig, out / "energy_history.png")
+
+
 def save(fig, path):
     fig.savefig(path, dpi=130)
     plt.close(fig)
@@ -229,8 +361,11 @@ def save(fig, path):
 
 
 def main(argv):
-    if len(argv) != 2:
-        sys.exit("usage: plot_study.py DIR")
+    case_id = None
+    if len(argv) == 4 and argv[2] == "--case":
+        case_id = argv[3]
+    elif len(argv) != 2:
+        sys.exit("usage: plot_study.py DIR [--case ID]")
     try:
         s = load_summary(argv[1])
         fits = check_exponent_fits(s)  # before writing anything
@@ -239,9 +374,14 @@ def main(argv):
         plot_rate_vs_angle(s, out)
         plot_rate_vs_velocity(s, out, fits)
         plot_cumulative_mass_loss(s, out)
+        if any(c["tier"] in ("sph", "fe", "sph-fe") for c in s["cases"]):
+            plot_crater_depth(s, out)
+            plot_crater_profiles(s, argv[1], out)
+            plot_residual_stress(s, argv[1], out)
+            plot_energy_history(s, argv[1], out, case_id)
     except Malformed as e:
         sys.exit(f"plot_study.py: error: {e}")
-    except (KeyError, TypeError, ValueError, IndexError) as e:
+    except (KeyError, TypeError, ValueError, IndexError, OSError) as e:
         sys.exit(f"plot_study.py: malformed {Path(argv[1]) / 'summary.json'}: {type(e).__name__}: {e}")
     except AssertionError as e:
         sys.exit(f"plot_study.py: fit check failed: {e}")
