@@ -119,9 +119,13 @@ bool FeBody::compute_forces(double dt, double time) {
     if (mat.failed[e]) ++erode_count;
     const double rho = mat.density[e], c = model_.wave_speed(rho);
     const double trD = L[0] + L[4] + L[8];
-    const double ell = std::cbrt(V);
-    const double q = trD < 0 ? rho * ell * (q1 * ell * trD * trD - q2 * c * trD) : 0.0;
+    // Bulk viscosity on the critical length (as the time step below): V^(1/3)
+    // would overdamp thin plate-like elements of a graded mesh into instability
+    // (10 um fine zone in an 18.7 mm block: unstable within 100 steps).
+    const double lc = V / largest_face_area(ex, ey, ez);
+    const double q = trD < 0 ? rho * lc * (q1 * lc * trD * trD - q2 * c * trD) : 0.0;
     const double pq = mat.pressure[e] + q;
+    const double ell = std::cbrt(V);
     const double sxx = mat.sxx[e] - pq, syy = mat.syy[e] - pq, szz = mat.szz[e] - pq;
     const double sxy = mat.sxy[e], syz = mat.syz[e], szx = mat.szx[e];
     double* f = &corner_force_[24 * e];
@@ -154,8 +158,7 @@ bool FeBody::compute_forces(double dt, double time) {
     }
     hg_power_[e] = power;
     q_power_[e] = -q * V * trD;
-    // Element step: V / largest face area over the speed, with the bulk viscosity's share.
-    const double lc = V / largest_face_area(ex, ey, ez);
+    // Element step: the critical length over the speed, with the bulk viscosity's share.
     if (lc < opt_.min_length_ratio * length0_[e]) {
 #pragma omp critical(fe_bad_element)
       if (crushed < 0 || static_cast<long>(e) < crushed) { crushed = static_cast<long>(e); crushed_ratio = lc / length0_[e]; }
