@@ -117,6 +117,7 @@ void write_case_file(const std::string& dir, const SweepCase& c, const CaseResul
   fs::create_directories(final_path.parent_path());
   const fs::path tmp = final_path.parent_path() / ("." + c.spec.id + ".h5.tmp");
   {
+    std::lock_guard<std::mutex> lock(h5::library_mutex());
     H5::H5File file(tmp.string(), H5F_ACC_TRUNC);
     H5::Group root = file.openGroup("/");
     write_case_group(root, c, r, code_version);

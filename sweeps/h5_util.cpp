@@ -2,6 +2,11 @@
 
 namespace erosion::h5 {
 
+std::mutex& library_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 void write_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
   H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
   obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR)).write(type, value);

@@ -1,13 +1,17 @@
 #pragma once
 // Small helpers over the HDF5 C++ API: scalar attributes and 1-D/2-D double
-// datasets carrying a "units" attribute. Not thread-safe (nor is HDF5 here):
-// only the sweep's writer thread calls them.
+// datasets carrying a "units" attribute. While a sweep runs, the writer
+// thread writes case files and workers write snapshot files: both hold
+// library_mutex(), so that an HDF5 built without thread safety is safe too.
 #include <H5Cpp.h>
 
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace erosion::h5 {
+
+std::mutex& library_mutex();
 
 void write_attr(H5::H5Object& obj, const std::string& name, const std::string& value);
 void write_attr(H5::H5Object& obj, const std::string& name, double value);

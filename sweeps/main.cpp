@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -33,10 +34,14 @@ int report_input_error(const std::string& file, const erosion::InputError& e) {
   return 2;
 }
 
-int run_plots(const std::string& dir) {
+int run_plots(const std::string& dir, const std::string& energy_case = "") {
   const char* env = std::getenv("EROSION_SCRIPTS_DIR");
   const std::string scripts = env ? env : std::string(EROSION_SOURCE_DIR) + "/scripts";
-  const std::string cmd = "/usr/bin/python3 '" + scripts + "/plot_study.py' '" + dir + "'";
+  for (char c : energy_case)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+      throw erosion::InputError("--case", "must be a case id (letters, digits, '_', '-')");
+  std::string cmd = "/usr/bin/python3 '" + scripts + "/plot_study.py' '" + dir + "'";
+  if (!energy_case.empty()) cmd += " --case '" + energy_case + "'";
   const int rc = std::system(cmd.c_str());
   if (rc != 0) std::fprintf(stderr, "plotting failed (%s)\n", cmd.c_str());
   return rc == 0 ? 0 : 3;
@@ -94,6 +99,8 @@ int main(int argc, char** argv) {
 
   auto* plot = app.add_subcommand("plot", "write PNG plots of a finished sweep into DIR/plots");
   plot->add_option("DIR", out_dir)->required();
+  std::string energy_case;
+  plot->add_option("--case", energy_case, "case id whose energy history is drawn (default: nearest 90 deg, 75 m/s)");
 
   std::string mp_material, mp_path = "uniaxial-stress";
   double mp_rate = 1e3, mp_strain = 0.2, mp_temperature = 0;
@@ -245,7 +252,7 @@ int main(int argc, char** argv) {
       std::printf("%s", format_fits(read_summary(out_dir)).c_str());
       return 0;
     }
-    if (*plot) return run_plots(out_dir);
+    if (*plot) return run_plots(out_dir, energy_case);
   } catch (const InputError& e) {
     return report_input_error(spec_path, e);
   } catch (const std::exception& e) {

@@ -54,6 +54,7 @@ SnapshotWriter::SnapshotWriter(const std::string& dir, const std::string& id) {
 
 void SnapshotWriter::write(const Snapshot& s) {
   {
+    std::lock_guard<std::mutex> lock(h5::library_mutex());
     H5::H5File file(h5_path_, written_.empty() ? H5F_ACC_TRUNC : H5F_ACC_RDWR);
     H5::Group g = file.createGroup(group_name(s.index));
     h5::write_attr(g, "time_s", s.time_s);
