@@ -34,3 +34,7 @@ endforeach()
 # Where methods fail: the fe tier's border at 500 m/s, the sph tier past it.
 add_test(NAME stability.fe_fails_sph_completes_500
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/stability_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
+
+# A coarse five-impact erosion case end to end: rate, energy, slope, determinism, ParaView file.
+add_test(NAME erosion.five_impacts_coarse
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/erosion_case_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})

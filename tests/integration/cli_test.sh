@@ -27,7 +27,7 @@ n=$("$bin" expand "$root/cases/paper-ti64.json" | wc -l)
 [ "$n" -eq 24 ] && ok || bad "expand gave $n cases, expected 24"
 "$bin" expand "$root/cases/paper-ti64.json" | grep -q '^a30_v075-' && ok || bad "no a30_v075 case id"
 
-"$bin" run "$root/cases/paper-ti64.json" -o "$tmp/study" --no-plots -j 2 >"$tmp/run.out" 2>"$tmp/run.err"
+"$bin" run "$root/cases/paper-ti64-ode.json" -o "$tmp/study" --no-plots -j 2 >"$tmp/run.out" 2>"$tmp/run.err"
 rc=$?
 [ "$rc" -eq 0 ] && ok || { bad "study run exit $rc"; cat "$tmp/run.err"; }
 rows=$(awk '/tier ode/{f=1} f && /^\| [0-9]+ \|/{n++} /^$/{if(n) f=0} END{print n+0}' "$tmp/run.out")

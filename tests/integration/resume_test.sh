@@ -4,7 +4,7 @@
 # Ctrl-C (SIGINT) exits 130 and keeps the finished cases.
 set -uo pipefail
 bin="$1"; root="$2"
-spec="$root/cases/paper-ti64.json"
+spec="$root/cases/paper-ti64-ode.json"  # the fast ODE sweep: 24 cases in a second
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail=0; pass=0
 ok()  { pass=$((pass + 1)); }
