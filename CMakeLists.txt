@@ -20,14 +20,14 @@ find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-# Version string stamped into every result file (provenance).
-execute_process(COMMAND git describe --always --dirty
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE EROSION_GIT_VERSION
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT EROSION_GIT_VERSION)
-  set(EROSION_GIT_VERSION "unknown")
-endif()
+# Version string stamped into every result file (provenance), refreshed at
+# every build (cmake/git_version.cmake).
+set(EROSION_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/git_version.hpp)
+add_custom_target(erosion_git_version ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${EROSION_VERSION_HEADER}
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_version.cmake
+  BYPRODUCTS ${EROSION_VERSION_HEADER}
+  COMMENT "git describe")
 
 add_subdirectory(engine)
 add_subdirectory(sweeps)

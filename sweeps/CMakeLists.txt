@@ -17,7 +17,8 @@ add_library(erosion_sweeps
 target_include_directories(erosion_sweeps PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(erosion_sweeps PUBLIC erosion_engine ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES}
                       nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX Threads::Threads)
-target_compile_definitions(erosion_sweeps PRIVATE EROSION_GIT_VERSION="${EROSION_GIT_VERSION}")
+add_dependencies(erosion_sweeps erosion_git_version)
+target_include_directories(erosion_sweeps PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 add_executable(erosion main.cpp)
 target_link_libraries(erosion PRIVATE erosion_sweeps CLI11::CLI11)

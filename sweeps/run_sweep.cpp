@@ -10,9 +10,7 @@
 #include "sweeps/progress.hpp"
 #include "sweeps/results_writer.hpp"
 
-#ifndef EROSION_GIT_VERSION
-#define EROSION_GIT_VERSION "unknown"
-#endif
+#include "git_version.hpp"  // generated at build time (cmake/git_version.cmake)
 
 namespace erosion {
 
