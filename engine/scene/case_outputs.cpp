@@ -121,4 +121,22 @@ void residual_stress_profile(const TargetView& v, double x_centre, std::vector<d
   }
 }
 
+double distance_to_contact(const TargetView& v, const double c[3], const double u[3], double R, double rp) {
+  double first = std::numeric_limits<double>::infinity();
+  // Smaller root of |c + t u - p| = rho: t = u.w - sqrt((u.w)^2 - |w|^2 + rho^2), w = p - c.
+  auto touch = [&](double px, double py, double pz, double rho) {
+    const double wx = px - c[0], wy = py - c[1], wz = pz - c[2];
+    const double uw = u[0] * wx + u[1] * wy + u[2] * wz;
+    const double disc = uw * uw - (wx * wx + wy * wy + wz * wz) + rho * rho;
+    if (disc >= 0) first = std::min(first, uw - std::sqrt(disc));
+  };
+  if (v.particles)
+    for (std::size_t i = 0; i < v.particles->n_real; ++i)
+      if ((*v.attached)[i]) touch(v.particles->x[i], v.particles->y[i], v.particles->z[i], R + rp);
+  if (v.body)
+    for (std::size_t a = 0; a < v.body->nodes(); ++a)
+      if (v.body->live_elements[a] > 0) touch(v.body->x[a], v.body->y[a], v.body->z[a], R);
+  return first;
+}
+
 }  // namespace erosion

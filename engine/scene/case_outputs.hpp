@@ -35,4 +35,10 @@ void crater_profile(const TargetView& v, std::vector<double>& x, std::vector<dou
 void residual_stress_profile(const TargetView& v, double x_centre, std::vector<double>& depth,
                              std::vector<double>& sigma_x);
 
+// How far a sphere of radius R whose centre moves from c along the unit
+// direction u travels before it first touches the target (negative: it
+// already overlaps at c). Particles count with their contact radius rp,
+// nodes with none. Returns +infinity when the path misses the target.
+double distance_to_contact(const TargetView& v, const double c[3], const double u[3], double R, double rp);
+
 }  // namespace erosion

@@ -159,11 +159,22 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     RigidSphere b;
     b.radius = R;
     b.mass = spec.erodent.mass_kg();
-    // Centre at first contact: above the aim point; back off along the path by the gap.
+    // Centre at first contact on the flat surface: above the aim point. Later
+    // spheres move on along the path to where they would touch the current
+    // surface (a crater, a lip), so that no time goes on free flight. Then
+    // back off along the path by the gap.
+    double c[3] = {offsets[k].first, offsets[k].second, R};
+    if (k > 0) {
+      const std::vector<std::uint8_t> on_target = solver.attached();
+      const double u[3] = {ux, 0.0, uz};
+      const double t = distance_to_contact(view(on_target), c, u, R, opt.contact_thickness_ratio * s);
+      if (std::isfinite(t))
+        for (int d = 0; d < 3; ++d) c[d] += t * u[d];
+    }
     const double back = gap / std::sin(a);
-    b.x = offsets[k].first - ux * back;
-    b.y = offsets[k].second;
-    b.z = R - uz * back;
+    b.x = c[0] - ux * back;
+    b.y = c[1];
+    b.z = c[2] - uz * back;
     b.vx = V * ux;
     b.vz = V * uz;
     return solver.add_sphere(b);
