@@ -66,15 +66,17 @@ def numbers(c):
     return out
 
 
-# The summary of the coupled tier against its schema.
+# The summary of the coupled tier against its schema (its $refs resolved in
+# results-schema/, nothing fetched).
 import jsonschema  # noqa: E402
 
-schema = json.loads((Path(__file__).resolve().parents[2] / "results-schema" / "summary.schema.json").read_text())
-try:
-    jsonschema.validate(json.loads((Path(a_dir) / "summary.json").read_text()), schema)
-    check(True, "summary.json valid against results-schema/summary.schema.json")
-except jsonschema.ValidationError as e:
-    check(False, f"summary.json against its schema: {e.message[:200]}")
+schema_dir = Path(__file__).resolve().parents[2] / "results-schema"
+store = {p.as_uri(): json.loads(p.read_text()) for p in schema_dir.glob("*.schema.json")}
+summary_path = schema_dir / "summary.schema.json"
+resolver = jsonschema.RefResolver(base_uri=summary_path.as_uri(), referrer=store[summary_path.as_uri()], store=store)
+validator = jsonschema.Draft202012Validator(store[summary_path.as_uri()], resolver=resolver)
+problems = [e.message[:160] for e in validator.iter_errors(json.loads((Path(a_dir) / "summary.json").read_text()))]
+check(not problems, f"summary.json valid against results-schema/summary.schema.json {problems[:2]}")
 
 na, nb = numbers(a), numbers(b)
 same = len(na) == len(nb) and all(x == y for x, y in zip(na, nb))
