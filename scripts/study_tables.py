@@ -39,7 +39,9 @@ def main(d):
     s = json.loads((Path(d) / "summary.json").read_text())
     cases = s["cases"]
     print(f"## {s['name']} ({s['tier']}), code {s['code_version']}\n")
-    print(f"Mass loss: {s['mass_loss_measure']}. Cases: {s['counts']}.\n")
+    n = s["counts"]
+    print(f"Mass loss: {s['mass_loss_measure']}. Cases: {n['cases']} ({n['ok']} ok, {n['unstable']} unstable, "
+          f"{n['failed']} failed).\n")
     print("Erosion rate (mg/g):\n")
     print(grid(cases, lambda c: c["erosion_rate_mg_per_g"]))
     print("\nVelocity exponent N (fit of ln E on ln V over the positive rates):\n")
