@@ -6,10 +6,11 @@
 //           3.5424e-11 kg are Ti-6Al-4V cubes of 20 um); the block only
 //           keeps reflections out of each contact ("contact"), which at
 //           30 deg 75 m/s changed no failed mass and the crater depth by
-//           1.6 % against "run" for half the cost (docs/erosion-study.md)
+//           1.6 % against "run" for half the cost (docs/erosion-study.md,
+//           "The block economy")
 //   medium  10 um
 //   fine     5 um: the spacing DESIGN.md estimates a converged exponent
-//           needs; its convergence is measured in docs/speed-accuracy.md
+//           needs; its convergence is not yet measured
 #include <string>
 #include <vector>
 
