@@ -253,16 +253,18 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     }
     const bool all_done = impacts_done == offsets.size();
     if (all_done && solver.time() >= sp.end_time_factor * t_last_contact) break;
-    // A sphere still in contact ten expected contact times after it first
-    // touched has sunk into the target: the model has lost the answer.
-    if (b.touched && b.in_contact && solver.time() - b.first_contact_time > 10.0 * plan.contact_time_s) {
+    // A sphere still in contact ten expected contact times (and at least the
+    // time to cross ten radii) after it first touched has sunk into the
+    // target: the model has lost the answer. (The ODE estimate alone is far
+    // too short for an elastic target.)
+    const double embedded_after = std::max(10.0 * plan.contact_time_s, t_contact_scale);
+    if (b.touched && b.in_contact && solver.time() - b.first_contact_time > embedded_after) {
       r.status = CaseStatus::unstable;
       char buf[200];
       std::snprintf(buf, sizeof buf,
-                    "sphere %zu embedded: still in contact %.3g us after it first touched (10 x the expected %.3g us) "
-                    "at t = %.4g s",
-                    current + 1, 1e6 * (solver.time() - b.first_contact_time), 1e6 * plan.contact_time_s,
-                    solver.time());
+                    "sphere %zu embedded: still in contact %.3g us after it first touched (bound %.3g us, 10 x the "
+                    "expected contact) at t = %.4g s",
+                    current + 1, 1e6 * (solver.time() - b.first_contact_time), 1e6 * embedded_after, solver.time());
       r.diagnostics += buf;
       break;
     }
