@@ -41,8 +41,10 @@ ScenePlan plan_scene(const CaseSpec& spec) {
 
   const double a = crater.max_contact_radius_m;
   const double spread = spec.impacts.pattern == ImpactPattern::footprint ? spec.impacts.footprint_radius_m : 0.0;
-  // The lip and its pile-up lie just outside the contact radius: half a radius of margin, at least 3 spacings.
-  const double margin = std::max(3.0 * s, 0.5 * a);
+  // The lip, its pile-up and the damaged ring lie outside the contact radius:
+  // one radius of margin, at least 3 spacings. (Half a radius let damage
+  // reach the tied particles at 105 m/s in 4 of the 24 quick cases.)
+  const double margin = std::max(3.0 * s, a);
   if (fp.zone_half_width_m > 0) {
     plan.zone_half_width_x_m = plan.zone_half_width_y_m = whole_spacings(fp.zone_half_width_m, s);
   } else {
@@ -51,9 +53,13 @@ ScenePlan plan_scene(const CaseSpec& spec) {
         whole_spacings(0.5 * (crater.crater_x_max_m - crater.crater_x_min_m) + spread + margin, s);
     plan.zone_half_width_y_m = whole_spacings(a + spread + margin, s);
   }
-  // Depth: repeated impacts deepen the crater (measured: about 1.35x after two), so twice the ODE depth.
-  plan.zone_depth_m = fp.zone_depth_m > 0 ? whole_spacings(fp.zone_depth_m, s)
-                                          : whole_spacings(2.0 * crater.impact.crater_depth_m + 2.0 * s, s);
+  // Depth: repeated impacts deepen the crater (measured: about 1.35x after two), so twice the ODE depth,
+  // and the damaged layer under it, whose maximum lies near the depth of
+  // Hertz's maximum shear (0.48 a): one contact radius, at least 2 spacings.
+  // (2 d + 2 s let damage reach the tied bottom layer at 30 deg, 90 and 105 m/s.)
+  plan.zone_depth_m = fp.zone_depth_m > 0
+                          ? whole_spacings(fp.zone_depth_m, s)
+                          : whole_spacings(2.0 * crater.impact.crater_depth_m + std::max(2.0 * s, a), s);
 
   // Impacts follow each other without free flight: the last starts after N-1 contacts.
   const double t_last = (spec.impacts.count - 1) * plan.contact_time_s;

@@ -32,6 +32,26 @@ bool invert3(const double* m, double* out) {
   return true;
 }
 
+// M = sum V_j (x_j - x_i) (x) grad W is symmetric, the identity in the bulk and
+// about 0.5 normal to a flat free surface (0.22 at a block's corner). Where
+// eroded neighbours leave a ragged front its smallest eigenvalue fell to
+// 0.008 (10 um, 90 deg, 105 m/s): M^-1 amplified the stress 100-fold and
+// the particles next to the front shot off at 240 m/s and failed in an
+// avalanche. Eigenvalues below this floor are raised to it.
+constexpr double kMinCorrectionEigenvalue = 0.2;
+
+void invert_clamped(const double* m, double* out) {
+  Eigen::Matrix3d M;
+  M << m[0], 0.5 * (m[1] + m[3]), 0.5 * (m[2] + m[6]), 0.5 * (m[1] + m[3]), m[4], 0.5 * (m[5] + m[7]),
+      0.5 * (m[2] + m[6]), 0.5 * (m[5] + m[7]), m[8];
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(M);
+  Eigen::Vector3d inv = es.eigenvalues().cwiseMax(kMinCorrectionEigenvalue).cwiseInverse();
+  const Eigen::Matrix3d R = es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) out[3 * a + b] = R(a, b);
+}
+
 // Mirror of a tensor across y = 0: components with one y index change sign.
 inline void mirror9(const double* a, double* b) {
   b[0] = a[0]; b[1] = -a[1]; b[2] = a[2];
@@ -178,14 +198,23 @@ void SphSolver::compute_velocity_gradient_particles() {
   double* pw = pair_w_.data();
   double* pa = pair_as_.data();
   double* vol = volume_.data();
+  const std::uint8_t* failed = p_.mat.failed.data();
   const std::size_t n_all = p_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t j = 0; j < n_all; ++j) vol[j] = m[j] / rho[j];
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    // Keep the candidates inside the support (compacted), then evaluate the
-    // kernel and accumulate over them in a branch-free loop the compiler vectorises.
     const std::size_t first = list_.begin(i);
+    if (failed[i]) {  // eroded: no pairs, no deformation (it flies on ballistically)
+      pair_end_[i] = first;
+      std::fill(&p_.L[9 * i], &p_.L[9 * i] + 9, 0.0);
+      double* C = &C_[9 * i];
+      std::fill(C, C + 9, 0.0);
+      C[0] = C[4] = C[8] = 1.0;
+      continue;
+    }
+    // Keep the intact candidates inside the support (compacted), then evaluate the
+    // kernel and accumulate over them in a branch-free loop the compiler vectorises.
     std::size_t out = first;
     for (std::size_t k = first; k < list_.end(i); ++k) {
       const std::int32_t j = nb[k];
@@ -193,7 +222,7 @@ void SphSolver::compute_velocity_gradient_particles() {
       const double r2 = dx * dx + dy * dy + dz * dz;
       pj[out] = j;
       pw[out] = r2;
-      out += r2 < support2;
+      out += (r2 < support2) & !failed[j];
     }
     double M0 = 0, M1 = 0, M2 = 0, M3 = 0, M4 = 0, M5 = 0, M6 = 0, M7 = 0, M8 = 0;
     double L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
@@ -221,14 +250,20 @@ void SphSolver::compute_velocity_gradient_particles() {
     const double M[9] = {M0, M1, M2, M3, M4, M5, M6, M7, M8}, Lr[9] = {L0, L1, L2, L3, L4, L5, L6, L7, L8};
     pair_end_[i] = out;
     double Mi[9];
-    if (!invert3(M, Mi)) {
+    const bool resolved = invert3(M, Mi);
+    if (!resolved) {
       std::fill(Mi, Mi + 9, 0.0);
       Mi[0] = Mi[4] = Mi[8] = 1.0;
+    } else if (!(Mi[0] + Mi[4] + Mi[8] < 1.0 / kMinCorrectionEigenvalue)) {  // trace of M^-1 bounds 1 / lambda_min
+      invert_clamped(M, Mi);
     }
     double* L = &p_.L[9 * i];
+    // Too few neighbours to span 3-D (a stray fragment): no measurable
+    // deformation. The uncorrected sum over one or two neighbours drove the
+    // density of such a particle to zero and its volume to infinity.
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b)
-        L[3 * a + b] = Lr[3 * a] * Mi[b] + Lr[3 * a + 1] * Mi[3 + b] + Lr[3 * a + 2] * Mi[6 + b];  // L = Lr M^-1
+        L[3 * a + b] = resolved ? Lr[3 * a] * Mi[b] + Lr[3 * a + 1] * Mi[3 + b] + Lr[3 * a + 2] * Mi[6 + b] : 0.0;  // L = Lr M^-1
     double* C = &C_[9 * i];  // C = M^-T
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) C[3 * a + b] = Mi[3 * b + a];
@@ -255,6 +290,7 @@ void SphSolver::update_material_particles() {
   const bool as_on = opt_.artificial_stress > 0.0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (p_.mat.failed[i]) continue;  // eroded: its state is frozen
     double* L = &p_.L[9 * i];  // prescribed-velocity particles deform with their motion too
     const double trL = L[0] + L[4] + L[8];
     const double rho_new = p_.mat.density[i] * std::exp(-trL * dt_);
@@ -469,6 +505,7 @@ double SphSolver::compute_stable_dt() const {
   double best = 1e300, fastest = 0;
 #pragma omp parallel for schedule(static) reduction(min : best) reduction(max : fastest)
   for (std::size_t i = 0; i < n; ++i) {
+    if (p_.mat.failed[i]) continue;  // eroded particles fly free: no stability limit
     const double v = std::sqrt(p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
     best = std::min(best, h_ / (p_.sound_speed[i] + v));
     fastest = std::max(fastest, v);
@@ -483,6 +520,15 @@ StepStatus SphSolver::check_stability() const {
   if (!std::isfinite(total) || !std::isfinite(dt_)) {
     st.ok = false;
     st.reason = "non-finite state (NaN or Inf in energies or time step)";
+    for (std::size_t i = 0; i < p_.n_real; ++i)
+      if (!std::isfinite(p_.x[i] + p_.y[i] + p_.z[i] + p_.vx[i] + p_.vy[i] + p_.vz[i] + p_.mat.density[i] +
+                         p_.mat.energy[i])) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "; first at particle %zu (%s, density %.4g kg/m3, last list at %.4g %.4g %.4g m)",
+                      i, p_.mat.failed[i] ? "failed" : "intact", p_.mat.density[i], xb_[i], yb_[i], zb_[i]);
+        st.reason += buf;
+        break;
+      }
     return st;
   }
   if (energy_.initial > 0 && std::fabs(energy_.balance_error()) > opt_.max_energy_error) {
@@ -499,6 +545,19 @@ StepStatus SphSolver::check_stability() const {
     st.reason = buf;
     return st;
   }
+  for (std::size_t i = 0; i < p_.n_real; ++i)
+    if ((p_.fixed[i] & kTied) && p_.mat.failed[i]) {
+      // Past the tie the mesh cannot fail as the particles do (and the crater
+      // would run into elements): the SPH zone is too small for this damage.
+      st.ok = false;
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "failure reached the particles tied to the mesh (particle %zu at %.4g %.4g %.4g m): the SPH "
+                    "zone is too small for this crater (give a larger zone_half_width_m / zone_depth_m)",
+                    i, p_.x[i], p_.y[i], p_.z[i]);
+      st.reason = buf;
+      return st;
+    }
   const double vmax = opt_.max_speed_m_s > 0 ? opt_.max_speed_m_s : 20.0 * max_sphere_speed_ + model_.wave_speed(model_.rho0);
   if (fastest_particle_ > vmax) {
     st.ok = false;
@@ -520,6 +579,7 @@ StepStatus SphSolver::step() {
 
   double moved = 0;
   for (std::size_t i = 0; i < n; ++i) {
+    if (p_.mat.failed[i]) continue;  // no pairs: an eroded particle's flight needs no new list
     const double dx = p_.x[i] - xb_[i], dy = p_.y[i] - yb_[i], dz = p_.z[i] - zb_[i];
     moved = std::max(moved, dx * dx + dy * dy + dz * dz);
   }
