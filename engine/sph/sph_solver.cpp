@@ -32,26 +32,6 @@ bool invert3(const double* m, double* out) {
   return true;
 }
 
-// M = sum V_j (x_j - x_i) (x) grad W is symmetric, the identity in the bulk and
-// about 0.5 normal to a flat free surface (0.22 at a block's corner). Where
-// eroded neighbours leave a ragged front its smallest eigenvalue fell to
-// 0.008 (10 um, 90 deg, 105 m/s): M^-1 amplified the stress 100-fold and
-// the particles next to the front shot off at 240 m/s and failed in an
-// avalanche. Eigenvalues below this floor are raised to it.
-constexpr double kMinCorrectionEigenvalue = 0.2;
-
-void invert_clamped(const double* m, double* out) {
-  Eigen::Matrix3d M;
-  M << m[0], 0.5 * (m[1] + m[3]), 0.5 * (m[2] + m[6]), 0.5 * (m[1] + m[3]), m[4], 0.5 * (m[5] + m[7]),
-      0.5 * (m[2] + m[6]), 0.5 * (m[5] + m[7]), m[8];
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(M);
-  Eigen::Vector3d inv = es.eigenvalues().cwiseMax(kMinCorrectionEigenvalue).cwiseInverse();
-  const Eigen::Matrix3d R = es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) out[3 * a + b] = R(a, b);
-}
-
 // Mirror of a tensor across y = 0: components with one y index change sign.
 inline void mirror9(const double* a, double* b) {
   b[0] = a[0]; b[1] = -a[1]; b[2] = a[2];
@@ -254,8 +234,6 @@ void SphSolver::compute_velocity_gradient_particles() {
     if (!resolved) {
       std::fill(Mi, Mi + 9, 0.0);
       Mi[0] = Mi[4] = Mi[8] = 1.0;
-    } else if (!(Mi[0] + Mi[4] + Mi[8] < 1.0 / kMinCorrectionEigenvalue)) {  // trace of M^-1 bounds 1 / lambda_min
-      invert_clamped(M, Mi);
     }
     double* L = &p_.L[9 * i];
     // Too few neighbours to span 3-D (a stray fragment): no measurable
