@@ -317,3 +317,35 @@ TEST_CASE("Coulomb friction: a sliding oblique impact transfers mu of the normal
   CHECK(e.wy * e.radius == Approx(2.5 * mu * dvn).epsilon(0.05));
   CHECK(std::fabs(s.energy().balance_error()) < 0.01);
 }
+
+TEST_CASE("An eroded (failed) particle flies on ballistically and no intact particle feels it", "[verification][sph]") {
+  // The reference study removes failed material; kept in the sums, a failed
+  // particle moving through the block would be braked by the artificial
+  // viscosity and would push its neighbours.
+  const MaterialModel m = elastic_ti64();
+  SphOptions o;
+  o.spacing = 1e-5;
+  SphSolver s(m, o);
+  fill_box(s.particles(), m, o.spacing, {-5e-5, 5e-5, -5e-5, 5e-5, -1e-4, 0});
+  s.initialize();
+  Particles& p = s.particles();
+  std::size_t k = 0;  // the particle nearest the block's centre
+  for (std::size_t i = 0; i < p.n_real; ++i)
+    if (std::hypot(p.x[i], p.y[i], p.z[i] + 5e-5) < std::hypot(p.x[k], p.y[k], p.z[k] + 5e-5)) k = i;
+  p.mat.failed[k] = 1;
+  p.vx[k] = 50.0;
+  const double x0 = p.x[k];
+  double t = 0;
+  for (int n = 0; n < 200; ++n) {
+    REQUIRE(s.step().ok);
+    t = s.time();
+  }
+  CHECK(p.vx[k] == 50.0);
+  CHECK(p.vy[k] == 0.0);
+  CHECK(p.vz[k] == 0.0);
+  CHECK(p.x[k] - x0 == Approx(50.0 * t).epsilon(1e-12));
+  double fastest_other = 0;
+  for (std::size_t i = 0; i < p.n_real; ++i)
+    if (i != k) fastest_other = std::max(fastest_other, std::hypot(p.vx[i], p.vy[i], p.vz[i]));
+  CHECK(fastest_other == 0.0);
+}
