@@ -3,7 +3,7 @@
 
 Usage: ladder.py SPEC -o DIR [--only TIER]... [--max-spacing-count K] [-j N] [--dry-run]
 
-SPEC (e.g. cases/ladder-ti64.json) names a base study spec (target, erodent
+SPEC (e.g. studies/ladder-ti64.json) names a base study spec (target, erodent
 and impacts are taken from it), the points (a grid of angles x speeds), the
 tiers - the closed forms and the ODE tier once each, the discretised tiers
 (sph, fe, sph-fe) at a list of spacings, each half the one before - and the
@@ -449,26 +449,19 @@ def check_options(args, ladder):
 
 def main(argv):
     args = parse_args(argv)
-    try:
+
+    def body():
         ladder = read_ladder(args.spec)
         check_options(args, ladder)
         rungs = plan_rungs(ladder, args.only, args.max_spacing_count)
         if args.dry_run:
             print_plan(ladder, rungs, args.output)
-            return 0
+            return
         write_specs(ladder, rungs, Path(args.output) / "specs")
         run_rungs(rungs, args.output, args.jobs)
         reduce(ladder, rungs, args.output)
-    except sr.SpecError as e:
-        print(f"ladder: error: {e}", file=sys.stderr)
-        return 2
-    except sr.EngineError as e:
-        print(f"ladder: engine error: {e}", file=sys.stderr)
-        return 3
-    except KeyboardInterrupt:
-        print("ladder: interrupted (finished cases are kept; rerun to resume)", file=sys.stderr)
-        return 130
-    return 0
+
+    return sr.run_tool("ladder", body)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@
 
 Usage: stability_map.py SPEC -o DIR [--only TIER]... [-j N] [--dry-run]
 
-SPEC (e.g. cases/stability-map-ti64.json) names a base study spec (target and
+SPEC (e.g. studies/stability-map-ti64.json) names a base study spec (target and
 erodent are taken from it), the tiers, the impact speeds, the impact angle,
 the spacings, the cfl values (the time-step safety factor, model.params.cfl)
 and the number of impacts. For every (tier, spacing, cfl) the tool writes
@@ -368,7 +368,8 @@ def parse_args(argv):
 
 def main(argv):
     args = parse_args(argv)
-    try:
+
+    def body():
         smap = read_map(args.spec)
         for t in args.only or []:
             if t not in smap["tiers"]:
@@ -378,20 +379,12 @@ def main(argv):
         cols = plan_columns(smap, args.only)
         if args.dry_run:
             print_plan(smap, cols, args.output)
-            return 0
+            return
         write_specs(smap, cols, Path(args.output) / "specs")
         run_columns(cols, args.output, args.jobs)
         reduce(smap, cols, args.output)
-    except sr.SpecError as e:
-        print(f"stability-map: error: {e}", file=sys.stderr)
-        return 2
-    except sr.EngineError as e:
-        print(f"stability-map: engine error: {e}", file=sys.stderr)
-        return 3
-    except KeyboardInterrupt:
-        print("stability-map: interrupted (finished cases are kept; rerun to resume)", file=sys.stderr)
-        return 130
-    return 0
+
+    return sr.run_tool("stability-map", body)
 
 
 if __name__ == "__main__":

@@ -12,6 +12,7 @@ import json
 import math
 import os
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
@@ -260,3 +261,20 @@ def machine_line():
 
 def finite(x):
     return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+
+
+def run_tool(tool, body):
+    """Runs body() and maps its outcome to the tools' exit codes: 0 done,
+    2 bad spec or options, 3 the engine could not run, 130 interrupted."""
+    try:
+        body()
+    except SpecError as e:
+        print(f"{tool}: error: {e}", file=sys.stderr)
+        return 2
+    except EngineError as e:
+        print(f"{tool}: engine error: {e}", file=sys.stderr)
+        return 3
+    except KeyboardInterrupt:
+        print(f"{tool}: interrupted (finished cases are kept; rerun to resume)", file=sys.stderr)
+        return 130
+    return 0
