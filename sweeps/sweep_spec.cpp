@@ -143,6 +143,7 @@ ModelSpec parse_model(JsonObjectReader& root) {
       f.hourglass = p.in_range_or("hourglass", 0.0, 0.5, f.hourglass);
       f.bulk_q1 = p.in_range_or("bulk_q1", 0.0, 5.0, f.bulk_q1);
       f.bulk_q2 = p.in_range_or("bulk_q2", 0.0, 1.0, f.bulk_q2);
+      f.mesh_cfl = p.in_range_or("mesh_cfl", 0.01, 1.0, f.mesh_cfl);
       const std::string fallback =
           preset && preset->clearance == WaveClearance::contact ? "contact" : "run";
       f.clearance = p.one_of_or("wave_clearance", {"run", "contact"}, fallback) == "run" ? WaveClearance::run
@@ -155,6 +156,7 @@ ModelSpec parse_model(JsonObjectReader& root) {
     q.av_alpha = p.in_range_or("av_alpha", 0.0, 5.0, q.av_alpha);
     q.av_beta = p.in_range_or("av_beta", 0.0, 10.0, q.av_beta);
     q.end_time_factor = p.in_range_or("end_time_factor", 1.0, 10.0, q.end_time_factor);
+    q.launch_gap_m = p.in_range_or("launch_gap_m", 0.0, 1e-2, q.launch_gap_m);  // 0: 0.1 spacing
     q.heating = p.boolean_or("heating", q.heating);
     q.failure = p.boolean_or("failure", q.failure);
     q.friction_coefficient = p.in_range_or("friction_coefficient", 0.0, 2.0, q.friction_coefficient);

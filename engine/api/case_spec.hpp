@@ -50,6 +50,7 @@ struct SphParams {
   double artificial_stress = 0.3;
   double av_alpha = 1.0, av_beta = 2.0;
   double end_time_factor = 1.5;     // run ends at this x the time of the last impact
+  double launch_gap_m = 0;          // each sphere starts this far (along its path) from contact; 0: 0.1 spacing
   bool heating = true, failure = true;
   double friction_coefficient = 0;  // Coulomb, sphere-target (the sphere spins); 0: frictionless
 };
@@ -66,6 +67,7 @@ struct FeParams {
   double growth_ratio = 1.3;        // element size ratio outside the zone
   bool absorbing = true;            // dampers on the bottom and outer faces (else they are held)
   double hourglass = 0.1;           // viscous hourglass coefficient
+  double mesh_cfl = 0.6;            // time-step safety factor on the element step (cfl acts on the particles)
   double bulk_q1 = 1.5, bulk_q2 = 0.06;
 };
 

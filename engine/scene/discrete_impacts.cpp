@@ -111,6 +111,7 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     const FeParams& fp = spec.model.fe;
     fe::FeOptions fo;
     fo.hourglass = fp.hourglass;
+    fo.cfl = fp.mesh_cfl;
     fo.bulk_q1 = fp.bulk_q1;
     fo.bulk_q2 = fp.bulk_q2;
     fe::HexMesh mesh;
@@ -154,7 +155,8 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
   const double R = spec.erodent.radius_m(), V = spec.velocity_m_s;
   const double a = spec.angle_deg * M_PI / 180.0;
   const double ux = std::cos(a), uz = -std::sin(a);
-  const double gap = 0.1 * s;
+  // The gap is free flight: 0.1 spacing by default, more only to price that economy.
+  const double gap = sp.launch_gap_m > 0 ? sp.launch_gap_m : 0.1 * s;
   auto launch = [&](std::size_t k) {
     RigidSphere b;
     b.radius = R;
