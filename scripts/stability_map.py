@@ -249,10 +249,8 @@ def collect(smap, cols, out):
 
 
 def cfl_without_effect(records, tier):
-    """(spacing, speed) pairs where every cfl ran ok in the same number of steps: cfl changed nothing there.
-
-    (On this engine the fe mesh keeps its own safety factor, and in sph-fe the
-    mesh's step takes over from the particles' at cfl ~ 0.5.)"""
+    """(spacing, speed) pairs where every cfl ran ok in the same number of steps: cfl changed nothing there
+    (a sign that something else limits the step)."""
     groups = {}
     for r in records:
         if r["tier"] == tier and r["status"] == "ok":
