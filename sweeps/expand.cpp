@@ -51,11 +51,13 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
                        {"heating", q.heating}, {"failure", q.failure}};
     if (q.friction_coefficient > 0)  // only when set, so that frictionless cases keep their ids
       model["params"]["friction_coefficient"] = q.friction_coefficient;
+    if (q.launch_gap_m > 0) model["params"]["launch_gap_m"] = q.launch_gap_m;  // likewise
     if (s.model.tier != Tier::sph) {
       const FeParams& f = s.model.fe;
       model["params"].update({{"zone_half_width_m", f.zone_half_width_m}, {"zone_depth_m", f.zone_depth_m},
                               {"growth_ratio", f.growth_ratio}, {"absorbing", f.absorbing},
                               {"hourglass", f.hourglass}, {"bulk_q1", f.bulk_q1}, {"bulk_q2", f.bulk_q2}});
+      if (f.mesh_cfl != FeParams{}.mesh_cfl) model["params"]["mesh_cfl"] = f.mesh_cfl;  // likewise
       // Planned sizes: the rule that plans them is part of the case.
       if (q.block_half_width_m == 0 || q.block_depth_m == 0)
         model["params"]["wave_clearance"] = f.clearance == WaveClearance::run ? "run" : "contact";

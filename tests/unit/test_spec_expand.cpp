@@ -68,6 +68,23 @@ TEST_CASE("Case ids name the point and hash only what changes the result", "[uni
   CHECK(smaller[0].spec.id.rfind("a30_v060-", 0) == 0);
 }
 
+TEST_CASE("Every scene and time-step parameter enters the hash; defaults keep the old ids", "[unit][expand]") {
+  const std::string cases_dir = std::string(EROSION_SOURCE_DIR) + "/cases";
+  const nlohmann::json base = read_json(cases_dir + "/erosion-five-impacts-coarse.json");
+  const std::string id = expand_sweep(parse_sweep_spec(base, cases_dir))[0].param_hash;
+  auto hash_with = [&](const char* key, double value) {
+    nlohmann::json j = base;
+    j["model"]["params"][key] = value;
+    return expand_sweep(parse_sweep_spec(j, cases_dir))[0].param_hash;
+  };
+  CHECK(hash_with("launch_gap_m", 5e-4) != id);
+  CHECK(hash_with("mesh_cfl", 0.3) != id);
+  CHECK(hash_with("end_time_factor", 2.0) != id);
+  CHECK(hash_with("growth_ratio", 1.05) != id);
+  CHECK(hash_with("mesh_cfl", 0.6) == id);      // the default, given or not
+  CHECK(hash_with("launch_gap_m", 0.0) == id);  // 0: the default gap
+}
+
 TEST_CASE("from/to/step grids are inclusive and float-safe", "[unit][expand]") {
   nlohmann::json j = read_json(kSpecs + "/good-small.json");
   j["grid"]["angle_deg"] = {{"from", 15}, {"to", 90}, {"step", 15}};
