@@ -33,6 +33,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402,F401
 
 import study_runs as sr  # noqa: E402
 
@@ -163,10 +164,14 @@ def collect(spec, out_dir):
     for name, _ in runs(spec):
         run_dir = Path(out_dir) / "runs" / name
         ids = sr.expected_cases(Path(out_dir) / "specs" / f"{name}.json")
-        cases, version = sr.load_cases(run_dir)
-        if version:
-            versions.add(version)
-        results[name] = {p: measures(run_dir, cases.get(ids.get(p))) for p in spec["points"]}
+        cases, _ = sr.load_cases(run_dir)
+        results[name] = {}
+        for p in spec["points"]:
+            case = cases.get(ids.get(p))
+            results[name][p] = measures(run_dir, case)
+            if case and case.get("case_file"):  # the engine that computed it (a resumed summary names the newest)
+                with h5py.File(run_dir / case["case_file"], "r") as f:
+                    versions.add(str(f.attrs.get("code_version", "unknown")))
     rows = []
     for e in spec["economies"]:
         for p in spec["points"]:
@@ -259,6 +264,8 @@ def plot(spec, rows, versions, path):
             ax.scatter(xs, ys, marker=markers[i % len(markers)], s=50, label=e["economy"])
     ax.axhline(100 * spec["tolerances"]["erosion_rate"], color="grey", ls="--", lw=1, label="rate tolerance")
     ax.set_xscale("log")
+    ax.set_xticks([1, 2, 5, 10, 20, 50])
+    ax.get_xaxis().set_major_formatter(matplotlib.ticker.ScalarFormatter())
     ax.set_xlabel("wall time without the economy / with it (cost saved ×)")
     ax.set_ylabel("largest |change| of rate, crater, residual σ_x (%)")
     ax.set_title(f"{spec['name']}: price of each economy\n{sr.machine_line()}", fontsize=9)
