@@ -35,6 +35,10 @@ endforeach()
 add_test(NAME stability.fe_fails_sph_completes_500
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/stability_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
 
+# The borders of the stability map: one point inside and one outside per tier.
+add_test(NAME stability.map_borders
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/stability_map_border_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
+
 # A coarse five-impact erosion case end to end: rate, energy, slope, determinism, ParaView file.
 add_test(NAME erosion.five_impacts_coarse
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/erosion_case_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
