@@ -50,7 +50,7 @@ struct SphParams {
   double artificial_stress = 0.3;
   double av_alpha = 1.0, av_beta = 2.0;
   double end_time_factor = 1.5;     // run ends at this x the time of the last impact
-  double launch_gap_m = 0;          // each sphere starts this far (along its path) from contact; 0: 0.1 spacing
+  double launch_gap_m = 0;          // each sphere starts this high above its first contact (free flight); 0: 0.1 spacing
   bool heating = true, failure = true;
   double friction_coefficient = 0;  // Coulomb, sphere-target (the sphere spins); 0: frictionless
 };
