@@ -209,10 +209,25 @@ def reference_of(ladder, records, point):
     return None
 
 
+# A reference whose energy ledger does not close is no reference (the stability map's limit).
+REFERENCE_ENERGY_LIMIT = 0.02
+
+
+def reference_problem(ref):
+    """Why a reference cannot be used, or None when it can."""
+    if ref is None or ref["status"] != "ok":
+        return f"reference {'not run' if ref is None else ref['status']}"
+    e = ref.get("energy_balance_error")
+    if sr.finite(e) and abs(e) >= REFERENCE_ENERGY_LIMIT:
+        return f"reference unphysical: energy balance error {100 * abs(e):.2g} % (limit {100 * REFERENCE_ENERGY_LIMIT:g} %)"
+    return None
+
+
 def error_basis(ref):
     """Which quantity the plot compares at a point: the rate, or the depth where the reference rate is 0."""
-    if ref is None or ref["status"] != "ok":
-        return None, f"reference {'not run' if ref is None else ref['status']}"
+    problem = reference_problem(ref)
+    if problem:
+        return None, problem
     if sr.finite(ref["erosion_rate_mg_per_g"]) and ref["erosion_rate_mg_per_g"] != 0:
         return "erosion_rate", "erosion rate"
     if sr.finite(ref["crater_depth_m"]) and ref["crater_depth_m"] != 0:
@@ -223,7 +238,7 @@ def error_basis(ref):
 def attach_errors(records, ref):
     for rec in records:
         rec["is_reference"] = rec is ref
-        rec["relative_error"] = {q: (relative_error(rec[key], ref[key]) if ref and ref["status"] == "ok" else None)
+        rec["relative_error"] = {q: (relative_error(rec[key], ref[key]) if reference_problem(ref) is None else None)
                                  for q, (key, _) in QUANTITIES.items()}
 
 
