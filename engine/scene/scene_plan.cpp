@@ -48,7 +48,11 @@ ScenePlan plan_scene(const CaseSpec& spec) {
   if (fp.zone_half_width_m > 0) {
     plan.zone_half_width_x_m = plan.zone_half_width_y_m = whole_spacings(fp.zone_half_width_m, s);
   } else {
-    plan.aim_shift_x_m = -0.5 * (crater.crater_x_min_m + crater.crater_x_max_m);
+    // Centre the crater in the zone, by whole spacings: the aim point then
+    // sits at the same place in the particle lattice at every angle, speed
+    // and zone size, so that a change of those is not also a change of
+    // lattice phase (at 20 um that alone moved the 30 deg crater by a pit).
+    plan.aim_shift_x_m = s * std::round(-0.5 * (crater.crater_x_min_m + crater.crater_x_max_m) / s);
     plan.zone_half_width_x_m =
         whole_spacings(0.5 * (crater.crater_x_max_m - crater.crater_x_min_m) + spread + margin, s);
     plan.zone_half_width_y_m = whole_spacings(a + spread + margin, s);
