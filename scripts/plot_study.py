@@ -317,7 +317,7 @@ RESIDUAL_DEPTH_SHOWN_UM = 800
 ENERGY_CURVES = [("kinetic_spheres_j", "kinetic, spheres"), ("kinetic_target_j", "kinetic, target"),
                  ("internal_j", "internal"), ("contact_j", "contact"), ("viscous_j", "viscous + art. stress"),
                  ("hourglass_j", "hourglass"), ("boundary_j", "absorbed by the dampers"),
-                 ("eroded_j", "eroded"), ("total_j", "total")]
+                 ("eroded_j", "eroded"), ("settling_j", "settling"), ("total_j", "total")]
 
 
 def plot_energy_history(s, directory, out, case_id=None):
@@ -333,7 +333,7 @@ def plot_energy_history(s, directory, out, case_id=None):
     c = min(cases, key=lambda c: (abs(float(c["angle_deg"]) - 90), abs(float(c["velocity_m_s"]) - 75)))
     with h5py.File(Path(directory) / c["case_file"], "r") as f:
         t = f["energy/time_s"][:]
-        curves = [(label, f["energy/" + key][:]) for key, label in ENERGY_CURVES]
+        curves = [(label, f["energy/" + key][:]) for key, label in ENERGY_CURVES if "energy/" + key in f]
     fig, ax = plt.subplots(figsize=(8, 5))
     for label, e in curves:
         if np.nanmax(np.abs(e)) > 0:

@@ -39,7 +39,7 @@ auto energy_columns(H& e) {
       {"internal_j", &e.internal},               {"contact_j", &e.contact},
       {"viscous_j", &e.viscous},                 {"hourglass_j", &e.hourglass},
       {"boundary_j", &e.boundary},               {"eroded_j", &e.eroded},
-      {"total_j", &e.total}};
+      {"settling_j", &e.settling},               {"total_j", &e.total}};
 }
 
 }  // namespace

@@ -48,10 +48,14 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
                        {"block_depth_m", q.block_depth_m}, {"half_model", q.half_model}, {"cfl", q.cfl},
                        {"smoothing_ratio", q.smoothing_ratio}, {"artificial_stress", q.artificial_stress},
                        {"av_alpha", q.av_alpha}, {"av_beta", q.av_beta}, {"end_time_factor", q.end_time_factor},
-                       {"heating", q.heating}, {"failure", q.failure}};
+                       {"heating", q.heating}, {"failure", q.failure}, {"settle", q.settle}};
     if (q.friction_coefficient > 0)  // only when set, so that frictionless cases keep their ids
       model["params"]["friction_coefficient"] = q.friction_coefficient;
     if (q.launch_gap_m > 0) model["params"]["launch_gap_m"] = q.launch_gap_m;  // likewise
+    if (q.settle && q.settle_tolerance != SphParams{}.settle_tolerance)
+      model["params"]["settle_tolerance"] = q.settle_tolerance;
+    if (q.settle && q.settle_rate_per_s != SphParams{}.settle_rate_per_s)
+      model["params"]["settle_rate_per_s"] = q.settle_rate_per_s;
     if (s.model.tier != Tier::sph) {
       const FeParams& f = s.model.fe;
       model["params"].update({{"zone_half_width_m", f.zone_half_width_m}, {"zone_depth_m", f.zone_depth_m},
@@ -62,7 +66,7 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
       if (q.block_half_width_m == 0 || q.block_depth_m == 0)
         model["params"]["wave_clearance"] = f.clearance == WaveClearance::run ? "run" : "contact";
       if (q.block_half_width_m == 0 || q.block_depth_m == 0 || f.zone_half_width_m == 0 || f.zone_depth_m == 0)
-        model["params"]["scene_rules"] = "scene-plan/2";
+        model["params"]["scene_rules"] = "scene-plan/3";
     }
   }
   json impacts = {{"count", s.impacts.count},

@@ -157,6 +157,9 @@ ModelSpec parse_model(JsonObjectReader& root) {
     q.av_beta = p.in_range_or("av_beta", 0.0, 10.0, q.av_beta);
     q.end_time_factor = p.in_range_or("end_time_factor", 1.0, 10.0, q.end_time_factor);
     q.launch_gap_m = p.in_range_or("launch_gap_m", 0.0, 1e-2, q.launch_gap_m);  // 0: 0.1 spacing
+    q.settle = p.boolean_or("settle", q.settle);
+    q.settle_tolerance = p.in_range_or("settle_tolerance", 1e-6, 0.1, q.settle_tolerance);
+    q.settle_rate_per_s = p.in_range_or("settle_rate_per_s", 0.0, 1e10, q.settle_rate_per_s);  // 0: c_s / R
     q.heating = p.boolean_or("heating", q.heating);
     q.failure = p.boolean_or("failure", q.failure);
     q.friction_coefficient = p.in_range_or("friction_coefficient", 0.0, 2.0, q.friction_coefficient);

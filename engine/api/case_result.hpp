@@ -30,7 +30,7 @@ struct ImpactResult {
 // Energies through a run [J], for the whole target (a half model's doubled).
 struct EnergyHistory {
   std::vector<double> time_s, kinetic_spheres, kinetic_target, internal, contact, viscous, hourglass, boundary,
-      eroded, total;
+      eroded, settling, total;
 };
 
 // The geometry a discretised case ran on (planned or given).

@@ -51,6 +51,13 @@ struct SphParams {
   double av_alpha = 1.0, av_beta = 2.0;
   double end_time_factor = 1.5;     // run ends at this x the time of the last impact
   double launch_gap_m = 0;          // each sphere starts this high above its first contact (free flight); 0: 0.1 spacing
+  // Settling: after each impact (and before the end state is measured) the
+  // target is damped to rest before the next sphere starts, in place of a
+  // long free flight; it ends when the target's kinetic energy is below
+  // settle_tolerance x one sphere's.
+  bool settle = true;
+  double settle_tolerance = 1e-3;
+  double settle_rate_per_s = 0;     // damping rate; 0: c_s / erodent radius
   bool heating = true, failure = true;
   double friction_coefficient = 0;  // Coulomb, sphere-target (the sphere spins); 0: frictionless
 };

@@ -151,6 +151,16 @@ void TiedFeBody::add_energy(sph::EnergyLedger& e) const {
   e.contact += tied_contact_ - f.contact_work;
 }
 
+void TiedFeBody::scale_velocities(double factor) {
+  // Node velocities only: the tied particles follow at the next kick (the
+  // solver scales their stored velocities alike, which is the same value).
+  for (std::size_t a = 0; a < fe_.nodes(); ++a) {
+    fe_.vx[a] *= factor;
+    fe_.vy[a] *= factor;
+    fe_.vz[a] *= factor;
+  }
+}
+
 void TiedFeBody::add_momentum(double out[3]) const {
   double m[3];
   fe_.momentum(m);  // lumped masses include the tied particles

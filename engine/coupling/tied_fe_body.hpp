@@ -40,6 +40,8 @@ class TiedFeBody : public sph::AttachedBody {
   double stable_dt() const override { return fe_.stable_dt(); }
   void add_energy(sph::EnergyLedger& e) const override;
   void add_momentum(double out[3]) const override;
+  double kinetic_energy() const override { return fe_.kinetic_energy(); }
+  void scale_velocities(double factor) override;
 
  private:
   fe::FeBody& fe_;

@@ -53,7 +53,16 @@ void record_energy(EnergyHistory& h, double t, const sph::EnergyLedger& e, doubl
   h.hourglass.push_back(scale * e.hourglass);
   h.boundary.push_back(scale * e.boundary);
   h.eroded.push_back(scale * e.eroded);
+  h.settling.push_back(scale * e.settling);
   h.total.push_back(scale * e.total());
+}
+
+// Room for the samples of the expected run and as many again (settling and
+// late departures run longer), so that the time loop does not reallocate.
+void reserve_energy(EnergyHistory& h, std::size_t n) {
+  for (auto* v : {&h.time_s, &h.kinetic_spheres, &h.kinetic_target, &h.internal, &h.contact, &h.viscous,
+                  &h.hourglass, &h.boundary, &h.eroded, &h.settling, &h.total})
+    v->reserve(n);
 }
 
 }  // namespace
@@ -196,6 +205,7 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     observer.note(buf + plan.summary);
   }
   const long long sample_every = std::max(1LL, expected_steps / 400);
+  reserve_energy(r.energy, static_cast<std::size_t>(2 * expected_steps / sample_every + 16));
   record_energy(r.energy, solver.time(), solver.energy(), scale);
   const double snapshot_dt = observer.snapshot_interval_s();
   int snapshots = 0;
@@ -207,10 +217,40 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
   if (snapshot_dt > 0) take_snapshot();
   // A bound on the run: far beyond any contact (Hertz-like duration x 50 per impact).
   const double t_contact_scale = 10.0 * R / V;
-  const double t_max = 50.0 * t_contact_scale * offsets.size();
+  // Settling: the damping rate is the crater's lowest mode, c_s / R (about
+  // half critical for it); waves that would ring for microseconds through
+  // the absorbing faces are gone in a few 1/rate. It runs after each impact
+  // until the target's kinetic energy is below the tolerance x one sphere's
+  // (bounded at 40 / rate), then the next sphere starts from the settled
+  // surface; and at the end, before the crater and residual stress are read.
+  const double settle_rate =
+      sp.settle_rate_per_s > 0 ? sp.settle_rate_per_s
+                               : std::sqrt(spec.material.elastic.shear_modulus_pa / spec.material.density_kg_m3) / R;
+  const double settle_energy = sp.settle_tolerance * solver.energy().initial;  // initial: the first sphere alone
+  const double settle_bound = 40.0 / settle_rate;
+  const double t_max = 50.0 * t_contact_scale * offsets.size() + (sp.settle ? settle_bound * offsets.size() : 0.0);
   double t_last_contact = -1, worst_error = 0;
   std::size_t impacts_done = 0;
   double prev_failed = 0;
+  bool settling = false, final_settle = false;
+  double settle_start = 0, settled_time = 0, settle_unfinished_ke = -1;
+  int settles = 0;
+  auto begin_settling = [&] {
+    settling = true;
+    settle_start = solver.time();
+    solver.set_settling_rate(settle_rate);
+  };
+  auto settled = [&] {  // true (and damping off) once at rest or at the bound
+    const double ke = solver.energy().kinetic_target;
+    const bool at_rest = ke <= settle_energy;
+    if (!at_rest && solver.time() - settle_start < settle_bound) return false;
+    if (!at_rest) settle_unfinished_ke = std::max(settle_unfinished_ke, ke / solver.energy().initial * impacts_done);
+    solver.set_settling_rate(0);
+    settling = false;
+    settled_time += solver.time() - settle_start;
+    ++settles;
+    return true;
+  };
   while (true) {
     const sph::StepStatus st = solver.step();
     worst_error = std::max(worst_error, std::fabs(solver.energy().balance_error()));
@@ -251,10 +291,19 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
       r.cumulative_detached_mass_kg.push_back(solver.detached_mass() * (half ? 2.0 : 1.0));
       b.active = false;  // out of contact for good; its energy stays in the ledger as it left
       ++impacts_done;
-      if (impacts_done < offsets.size()) current = launch(impacts_done);
+      if (impacts_done < offsets.size()) {
+        if (sp.settle) begin_settling();
+        else current = launch(impacts_done);
+      }
     }
+    if (settling && !final_settle && settled()) current = launch(impacts_done);
     const bool all_done = impacts_done == offsets.size();
-    if (all_done && solver.time() >= sp.end_time_factor * t_last_contact) break;
+    if (all_done && !final_settle && solver.time() >= sp.end_time_factor * t_last_contact) {
+      if (!sp.settle) break;
+      final_settle = true;
+      begin_settling();
+    }
+    if (final_settle && settled()) break;
     // A sphere still in contact ten expected contact times (and at least the
     // time to cross ten radii) after it first touched has sunk into the
     // target: the model has lost the answer. (The ODE estimate alone is far
@@ -282,7 +331,7 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     const sph::EnergyLedger& e = solver.energy();
     const double lost = e.initial - e.kinetic_spheres;
     const double gained = e.kinetic_target + e.internal + e.viscous + e.artificial_stress + e.hourglass + e.contact +
-                          e.boundary + e.eroded;
+                          e.boundary + e.eroded + e.settling;
     if (lost > 0) r.energy_transfer_error = (gained - lost) / lost;
     if (mesh_body && mesh_body->internal_energy() > 0)
       r.hourglass_energy_ratio = mesh_body->energy().hourglass / mesh_body->internal_energy();
@@ -301,11 +350,25 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
         x_deepest = r.crater_profile_x_m[i];
       }
     residual_stress_profile(v, x_deepest, r.residual_depth_m, r.residual_sigma_x_pa);
-    if (solver.time() > plan.clearance_time_s) {
+    if (settles > 0) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "settled %d times, %.3g us in all; ", settles, 1e6 * settled_time);
+      r.diagnostics += buf;
+    }
+    if (settle_unfinished_ke >= 0) {
       char buf[200];
       std::snprintf(buf, sizeof buf,
-                    "run ended at %.3g us, after waves reflected off the outer faces could return (%.3g us); ",
-                    1e6 * solver.time(), 1e6 * plan.clearance_time_s);
+                    "settling stopped at its bound with target kinetic energy %.3g x one sphere's (tolerance %.3g); ",
+                    settle_unfinished_ke, sp.settle_tolerance);
+      r.diagnostics += buf;
+    }
+    // Time spent settling does not count: there the damping takes out
+    // what the faces would reflect.
+    if (solver.time() - settled_time > plan.clearance_time_s) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "run ended at %.3g us (settling not counted), after waves reflected off the outer faces could return (%.3g us); ",
+                    1e6 * (solver.time() - settled_time), 1e6 * plan.clearance_time_s);
       r.diagnostics += buf;
     }
   }

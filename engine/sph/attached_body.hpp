@@ -40,6 +40,10 @@ class AttachedBody {
   // Adds its kinetic, internal and dissipated energies (cumulative totals) to e.
   virtual void add_energy(EnergyLedger& e) const = 0;
   virtual void add_momentum(double out[3]) const = 0;
+  // Its kinetic energy now, and a uniform scaling of its velocities (the
+  // solver's settling damping; the solver books the energy removed).
+  virtual double kinetic_energy() const = 0;
+  virtual void scale_velocities(double factor) = 0;
 };
 
 }  // namespace erosion::sph

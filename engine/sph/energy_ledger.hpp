@@ -12,10 +12,11 @@ struct EnergyLedger {
   double hourglass = 0;           // dissipated by hourglass control (FE)
   double boundary = 0;            // absorbed by the FE dampers (none for SPH-only blocks)
   double eroded = 0;              // carried away by removed material
+  double settling = 0;            // taken out by the damping that settles the target between impacts
   double initial = 0;             // kinetic energy brought in by the spheres
   double total() const {
     return kinetic_target + kinetic_spheres + internal + contact + viscous + artificial_stress + hourglass + boundary +
-           eroded;
+           eroded + settling;
   }
   double balance_error() const { return initial > 0 ? (total() - initial) / initial : 0.0; }
 };

@@ -462,6 +462,27 @@ void SphSolver::advance_velocities(double k) {
   own_energy_.contact -= w_con;
 }
 
+void SphSolver::settle_velocities() {
+  const std::size_t n = p_.n_real;
+  const double f = std::exp(-settling_rate_ * dt_);
+  double ke = 0;
+#pragma omp parallel for schedule(static) reduction(+ : ke)
+  for (std::size_t i = 0; i < n; ++i) {
+    // Tied particles are scaled too (their velocity is the scaled nodes'),
+    // but their kinetic energy is the body's.
+    if (!(p_.fixed[i] & kTied))
+      ke += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
+    p_.vx[i] *= f;
+    p_.vy[i] *= f;
+    p_.vz[i] *= f;
+  }
+  if (body_) {
+    ke += body_->kinetic_energy();
+    body_->scale_velocities(f);
+  }
+  own_energy_.settling += (1.0 - f * f) * ke;  // a uniform scaling removes this exactly
+}
+
 void SphSolver::advance_positions() {
   const std::size_t n = p_.n_real;
 #pragma omp parallel for schedule(static)
@@ -551,6 +572,7 @@ StepStatus SphSolver::step() {
   const double kick = steps_ == 0 ? 0.5 * dt_ : 0.5 * (dt_prev_ + dt_);
   advance_velocities(kick);
   if (body_) body_->kick(kick, p_, ParticleForces{fav_.data(), fas_.data(), fcon_.data()});
+  if (settling_rate_ > 0) settle_velocities();
   advance_positions();
   if (body_) body_->drift(dt_);
   time_ += dt_;

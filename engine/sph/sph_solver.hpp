@@ -56,6 +56,11 @@ class SphSolver {
   // A body that shares the loop (not owned); set before initialize().
   void attach(AttachedBody* body) { body_ = body; }
 
+  // Settling: after each kick every target velocity (particles and the
+  // attached body) is scaled by exp(-rate dt), mass-proportional damping
+  // that brings the target to rest between impacts; the kinetic energy it
+  // removes is booked as `settling`. 0 switches it off.
+  void set_settling_rate(double per_s) { settling_rate_ = per_s; }
   void initialize();           // after particles are placed: lists, forces, dt
   StepStatus step();           // one explicit step
   double time() const { return time_; }
@@ -87,6 +92,7 @@ class SphSolver {
   void refresh_energy();
   void advance_velocities(double dt_kick);
   void advance_positions();
+  void settle_velocities();
   double compute_stable_dt() const;
   StepStatus check_stability() const;
 
@@ -114,6 +120,7 @@ class SphSolver {
   std::vector<std::size_t> pair_end_;
   std::vector<double> volume_;                  // m / rho of real particles and ghosts
   double max_sphere_speed_ = 0;
+  double settling_rate_ = 0;                    // [1/s]
   mutable double fastest_particle_ = 0;         // set by compute_stable_dt
 };
 

@@ -83,6 +83,12 @@ TEST_CASE("Every scene and time-step parameter enters the hash; defaults keep th
   CHECK(hash_with("growth_ratio", 1.05) != id);
   CHECK(hash_with("mesh_cfl", 0.6) == id);      // the default, given or not
   CHECK(hash_with("launch_gap_m", 0.0) == id);  // 0: the default gap
+  CHECK(hash_with("settle_tolerance", 1e-4) != id);
+  CHECK(hash_with("settle_rate_per_s", 3e7) != id);
+  CHECK(hash_with("settle_tolerance", 1e-3) == id);
+  nlohmann::json unsettled = base;
+  unsettled["model"]["params"]["settle"] = false;
+  CHECK(expand_sweep(parse_sweep_spec(unsettled, cases_dir))[0].param_hash != id);
 }
 
 TEST_CASE("from/to/step grids are inclusive and float-safe", "[unit][expand]") {
