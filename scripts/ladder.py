@@ -184,13 +184,15 @@ def collect_records(ladder, rungs, out):
     records, versions = [], set()
     for r in rungs:
         ids = sr.expected_cases(r["spec"])
-        cases, version = sr.load_cases(Path(out) / "runs" / r["label"])
-        if version:
-            versions.add(version)
+        run_dir = Path(out) / "runs" / r["label"]
+        cases, _ = sr.load_cases(run_dir)
         for a in ladder["grid"]["angle_deg"]:
             for v in ladder["grid"]["velocity_m_s"]:
-                case_id = ids.get((a, v))
-                records.append(case_record((a, v), r, cases.get(case_id)))  # a stale summary has other ids
+                case = cases.get(ids.get((a, v)))  # a stale summary has other ids
+                version = sr.case_code_version(run_dir, case)
+                if version:
+                    versions.add(version)
+                records.append(case_record((a, v), r, case))
     return records, sorted(versions)
 
 

@@ -239,11 +239,13 @@ def collect(smap, cols, out):
     records, versions = [], set()
     for c in cols:
         ids = sr.expected_cases(c["spec"])
-        cases, version = sr.load_cases(Path(out) / "runs" / c["label"])
-        if version:
-            versions.add(version)
+        run_dir = Path(out) / "runs" / c["label"]
+        cases, _ = sr.load_cases(run_dir)
         for v in smap["speeds"]:
             case = cases.get(ids.get((smap["angle_deg"], v)))  # a stale summary holds other ids
+            version = sr.case_code_version(run_dir, case)
+            if version:
+                versions.add(version)
             records.append(map_record(c, v, case, smap["limits"]))
     return records, sorted(versions)
 

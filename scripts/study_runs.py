@@ -233,6 +233,19 @@ def load_cases(run_dir):
     return {c["id"]: c for c in s.get("cases", [])}, s.get("code_version")
 
 
+def case_code_version(run_dir, case):
+    """The engine version that computed a case, from its case file (a resumed
+    summary names only the newest engine); None when there is no file."""
+    if not case or not case.get("case_file"):
+        return None
+    import h5py
+    path = Path(run_dir) / case["case_file"]
+    if not path.is_file():
+        return None
+    with h5py.File(path, "r") as f:
+        return str(f.attrs.get("code_version", "unknown"))
+
+
 def dry_run_dir():
     return tempfile.TemporaryDirectory(prefix="erosion-plan-")
 

@@ -42,3 +42,7 @@ add_test(NAME stability.map_borders
 # A coarse five-impact erosion case end to end: rate, energy, slope, determinism, ParaView file.
 add_test(NAME erosion.five_impacts_coarse
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/erosion_case_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
+
+# The economy table's verdict rule (scripts/economy.py), on hand-made measures.
+add_test(NAME scripts.economy_verdicts
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_economy_verdicts.py)
