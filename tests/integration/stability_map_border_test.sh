@@ -3,7 +3,9 @@
 # point just inside (ok: finished, |energy balance error| < 2 %, on fe
 # hourglass < 20 % of the internal energy) and one just outside (unstable, or
 # finished past one of those limits), from studies/stability-map-ti64.json as
-# run on 606bc31 (docs/speed-accuracy.md). A change that moves a border fails.
+# run on 606bc31 (docs/speed-accuracy.md); the sph border at 40 um moved from
+# above 300 to 250-300 m/s when the target began to settle between impacts
+# (3ac25fb). A change that moves a border fails.
 #   stability_map_border_test.sh EROSION_BIN SOURCE_DIR
 set -uo pipefail
 bin="$1"; src="$2"
@@ -21,7 +23,8 @@ from pathlib import Path
 expected = {
     ("border-fe-40um-cfl0.6", 105): "ok", ("border-fe-40um-cfl0.6", 200): "outside",
     ("border-sph-fe-20um-cfl0.6", 105): "ok", ("border-sph-fe-20um-cfl0.6", 300): "outside",
-    ("border-sph-40um-cfl0.3", 300): "ok", ("border-sph-40um-cfl0.6", 300): "outside",
+    ("border-sph-40um-cfl0.3", 250): "ok", ("border-sph-40um-cfl0.3", 300): "outside",
+    ("border-sph-40um-cfl0.6", 300): "outside",
 }
 bad = 0
 for (name, speed), want in expected.items():

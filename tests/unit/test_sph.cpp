@@ -349,3 +349,38 @@ TEST_CASE("An eroded (failed) particle flies on ballistically and no intact part
     if (i != k) fastest_other = std::max(fastest_other, std::hypot(p.vx[i], p.vy[i], p.vz[i]));
   CHECK(fastest_other == 0.0);
 }
+
+TEST_CASE("Settling damps the target to rest and books exactly the kinetic energy it removes", "[verification][sph]") {
+  // A plastic impact rings the block; then the settling damping (rate r)
+  // scales every velocity by exp(-r dt) per step. Its work enters the
+  // ledger as `settling`: the balance error must not move while the target
+  // comes to rest, and the kinetic energy must fall at least as fast as
+  // exp(-2 r t) would take it alone minus what the forces feed back.
+  const MaterialModel m = MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json"));
+  SphOptions o;
+  o.spacing = 1e-5;
+  o.symmetry_y = true;
+  SphSolver s(m, o);
+  const double w = 1.2e-4;
+  fill_box(s.particles(), m, o.spacing, {-w, w, 0.0, w, -w, 0}, -w + 2 * o.spacing);
+  RigidSphere b;
+  b.radius = 1e-4;
+  b.mass = 7890 * 4.0 / 3.0 * M_PI * std::pow(1e-4, 3);
+  b.z = b.radius + 1e-7;
+  b.vz = -100;
+  s.add_sphere(b);
+  s.initialize();
+  while (!(s.spheres()[0].touched && !s.spheres()[0].in_contact && s.spheres()[0].vz > 0)) REQUIRE(s.step().ok);
+  s.spheres()[0].active = false;
+  const double before = s.energy().balance_error(), ke0 = s.energy().kinetic_target;
+  REQUIRE(ke0 > 1e-3 * s.energy().initial);  // the block rings
+  const double rate = 3076.0 / b.radius;      // c_s / R, as the scene builder sets it
+  s.set_settling_rate(rate);
+  const double t0 = s.time();
+  while (s.time() - t0 < 8.0 / rate) REQUIRE(s.step().ok);
+  INFO("balance error " << before << " -> " << s.energy().balance_error() << ", settling "
+                        << s.energy().settling / s.energy().initial << " of the initial energy");
+  CHECK(std::fabs(s.energy().balance_error() - before) < 3e-4);  // measured 8e-5; unbooked: 2.3e-3
+  CHECK(s.energy().settling > 0.5 * ke0);
+  CHECK(s.energy().kinetic_target < 0.05 * ke0);
+}
