@@ -176,9 +176,13 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     // back off along the path by the gap.
     double c[3] = {offsets[k].first, offsets[k].second, R};
     if (k > 0) {
-      const std::vector<std::uint8_t> on_target = solver.attached();
+      // Every intact particle takes part in the contact, also a piece cut
+      // off from the target: the sphere must not start inside one.
+      const sph::Particles& p = solver.particles();
+      std::vector<std::uint8_t> intact(p.n_real);
+      for (std::size_t i = 0; i < p.n_real; ++i) intact[i] = !p.mat.failed[i];
       const double u[3] = {ux, 0.0, uz};
-      const double t = distance_to_contact(view(on_target), c, u, R, opt.contact_thickness_ratio * s);
+      const double t = distance_to_contact(view(intact), c, u, R, opt.contact_thickness_ratio * s);
       if (std::isfinite(t))
         for (int d = 0; d < 3; ++d) c[d] += t * u[d];
     }
@@ -235,17 +239,19 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
   bool settling = false, final_settle = false;
   double settle_start = 0, settled_time = 0, settle_unfinished_ke = -1;
   int settles = 0;
+  // Only the target is damped: debris (failed particles and intact pieces
+  // cut off from the target) flies on, as it would, and leaves the path.
   auto begin_settling = [&] {
     settling = true;
     settle_start = solver.time();
-    solver.set_settling_rate(settle_rate);
+    solver.set_settling(settle_rate, solver.attached());
   };
   auto settled = [&] {  // true (and damping off) once at rest or at the bound
-    const double ke = solver.energy().kinetic_target;
+    const double ke = solver.settling_kinetic_energy();
     const bool at_rest = ke <= settle_energy;
     if (!at_rest && solver.time() - settle_start < settle_bound) return false;
     if (!at_rest) settle_unfinished_ke = std::max(settle_unfinished_ke, ke / solver.energy().initial * impacts_done);
-    solver.set_settling_rate(0);
+    solver.set_settling(0, {});
     settling = false;
     settled_time += solver.time() - settle_start;
     ++settles;

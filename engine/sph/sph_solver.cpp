@@ -462,12 +462,29 @@ void SphSolver::advance_velocities(double k) {
   own_energy_.contact -= w_con;
 }
 
+void SphSolver::set_settling(double per_s, const std::vector<std::uint8_t>& damped) {
+  settling_rate_ = per_s;
+  damped_ = damped;
+  damped_.resize(p_.n_real, 0);
+}
+
+double SphSolver::settling_kinetic_energy() const {
+  const std::size_t n = p_.n_real;
+  double ke = 0;
+#pragma omp parallel for schedule(static) reduction(+ : ke)
+  for (std::size_t i = 0; i < n; ++i)
+    if (damped_[i] && !(p_.fixed[i] & kTied))
+      ke += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
+  return ke + (body_ ? body_->kinetic_energy() : 0.0);
+}
+
 void SphSolver::settle_velocities() {
   const std::size_t n = p_.n_real;
   const double f = std::exp(-settling_rate_ * dt_);
   double ke = 0;
 #pragma omp parallel for schedule(static) reduction(+ : ke)
   for (std::size_t i = 0; i < n; ++i) {
+    if (!damped_[i]) continue;
     // Tied particles are scaled too (their velocity is the scaled nodes'),
     // but their kinetic energy is the body's.
     if (!(p_.fixed[i] & kTied))

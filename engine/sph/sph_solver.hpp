@@ -56,11 +56,15 @@ class SphSolver {
   // A body that shares the loop (not owned); set before initialize().
   void attach(AttachedBody* body) { body_ = body; }
 
-  // Settling: after each kick every target velocity (particles and the
-  // attached body) is scaled by exp(-rate dt), mass-proportional damping
-  // that brings the target to rest between impacts; the kinetic energy it
-  // removes is booked as `settling`. 0 switches it off.
-  void set_settling_rate(double per_s) { settling_rate_ = per_s; }
+  // Settling: after each kick the velocities of the target (the particles
+  // flagged in `damped`, one per real particle, and the attached body) are
+  // scaled by exp(-rate dt), mass-proportional damping that brings the
+  // target to rest between impacts; the kinetic energy it removes is booked
+  // as `settling`. Debris (failed or cut-off particles) is left to fly on.
+  // A rate of 0 switches it off.
+  void set_settling(double per_s, const std::vector<std::uint8_t>& damped);
+  // Kinetic energy of the damped particles and the attached body.
+  double settling_kinetic_energy() const;
   void initialize();           // after particles are placed: lists, forces, dt
   StepStatus step();           // one explicit step
   double time() const { return time_; }
@@ -121,6 +125,7 @@ class SphSolver {
   std::vector<double> volume_;                  // m / rho of real particles and ghosts
   double max_sphere_speed_ = 0;
   double settling_rate_ = 0;                    // [1/s]
+  std::vector<std::uint8_t> damped_;            // per real particle, while settling
   mutable double fastest_particle_ = 0;         // set by compute_stable_dt
 };
 

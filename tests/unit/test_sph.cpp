@@ -375,7 +375,7 @@ TEST_CASE("Settling damps the target to rest and books exactly the kinetic energ
   const double before = s.energy().balance_error(), ke0 = s.energy().kinetic_target;
   REQUIRE(ke0 > 1e-3 * s.energy().initial);  // the block rings
   const double rate = 3076.0 / b.radius;      // c_s / R, as the scene builder sets it
-  s.set_settling_rate(rate);
+  s.set_settling(rate, std::vector<std::uint8_t>(s.particles().n_real, 1));
   const double t0 = s.time();
   while (s.time() - t0 < 8.0 / rate) REQUIRE(s.step().ok);
   INFO("balance error " << before << " -> " << s.energy().balance_error() << ", settling "
