@@ -373,7 +373,8 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     if (solver.time() - settled_time > plan.clearance_time_s) {
       char buf[200];
       std::snprintf(buf, sizeof buf,
-                    "run ended at %.3g us (settling not counted), after waves reflected off the outer faces could return (%.3g us); ",
+                    "run ended at %.3g us (settling not counted), after waves reflected off the outer faces "
+                    "could return (%.3g us); ",
                     1e6 * (solver.time() - settled_time), 1e6 * plan.clearance_time_s);
       r.diagnostics += buf;
     }

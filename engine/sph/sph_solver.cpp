@@ -14,6 +14,10 @@ namespace {
 
 inline double dot3(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
+inline double kinetic_energy_of(const Particles& p, std::size_t i) {
+  return 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+}
+
 // Inverse of a 3x3 row-major matrix; false if (nearly) singular.
 bool invert3(const double* m, double* out) {
   const double c00 = m[4] * m[8] - m[5] * m[7], c01 = m[5] * m[6] - m[3] * m[8], c02 = m[3] * m[7] - m[4] * m[6];
@@ -97,7 +101,7 @@ void SphSolver::refresh_energy() {
   for (std::size_t i = 0; i < n; ++i) {
     // Driven particles move with the body: their mass is lumped into it, and so is their kinetic energy.
     if (!(p_.fixed[i] & kTied))
-      ke += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
+      ke += kinetic_energy_of(p_, i);
     ie += p_.mass[i] * p_.mat.energy[i];
   }
   const double half_factor = opt_.symmetry_y ? 0.5 : 1.0;  // a half model holds half of each sphere's energy
@@ -474,7 +478,7 @@ double SphSolver::settling_kinetic_energy() const {
 #pragma omp parallel for schedule(static) reduction(+ : ke)
   for (std::size_t i = 0; i < n; ++i)
     if (damped_[i] && !(p_.fixed[i] & kTied))
-      ke += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
+      ke += kinetic_energy_of(p_, i);
   return ke + (body_ ? body_->kinetic_energy() : 0.0);
 }
 
@@ -488,7 +492,7 @@ void SphSolver::settle_velocities() {
     // Tied particles are scaled too (their velocity is the scaled nodes'),
     // but their kinetic energy is the body's.
     if (!(p_.fixed[i] & kTied))
-      ke += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
+      ke += kinetic_energy_of(p_, i);
     p_.vx[i] *= f;
     p_.vy[i] *= f;
     p_.vz[i] *= f;
