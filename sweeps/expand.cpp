@@ -66,7 +66,7 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
       if (q.block_half_width_m == 0 || q.block_depth_m == 0)
         model["params"]["wave_clearance"] = f.clearance == WaveClearance::run ? "run" : "contact";
       if (q.block_half_width_m == 0 || q.block_depth_m == 0 || f.zone_half_width_m == 0 || f.zone_depth_m == 0)
-        model["params"]["scene_rules"] = "scene-plan/3";
+        model["params"]["scene_rules"] = "scene-plan/4";
     }
   }
   json impacts = {{"count", s.impacts.count},

@@ -14,6 +14,7 @@
 
 #include "core/input_error.hpp"
 #include "materials/material_path.hpp"
+#include "scene/scene_plan.hpp"
 #include "sweeps/expand.hpp"
 #include "sweeps/report.hpp"
 #include "sweeps/run_sweep.hpp"
@@ -76,6 +77,9 @@ int main(int argc, char** argv) {
   auto* expand = app.add_subcommand("expand", "list the cases of a sweep with their ids");
   expand->add_option("SPEC", spec_path)->required();
   expand->add_option("--format", format, "text | json")->check(CLI::IsMember({"text", "json"}));
+
+  auto* plan = app.add_subcommand("plan", "print the scene the builder would make for each case, without running it");
+  plan->add_option("SPEC", spec_path)->required();
 
   auto* run = app.add_subcommand("run", "run a sweep into DIR (resumes what is already there)");
   run->add_option("SPEC", spec_path)->required();
@@ -186,6 +190,29 @@ int main(int argc, char** argv) {
                       c.spec.angle_deg, c.spec.velocity_m_s, tier_name(c.spec.model.tier), c.param_hash.c_str());
       }
       return 0;
+    }
+    if (*plan) {
+      SweepSpec s;
+      try {
+        s = load_sweep_spec(spec_path);
+      } catch (const InputError& e) {
+        return report_input_error(spec_path, e);
+      }
+      int rc = 0;
+      for (const auto& c : expand_sweep(s)) {
+        const Tier t = c.spec.model.tier;
+        if (t != Tier::fe && t != Tier::sph_fe) {
+          std::printf("%-28s tier %s: no scene to plan\n", c.spec.id.c_str(), tier_name(t));
+          continue;
+        }
+        try {
+          std::printf("%-28s %s\n", c.spec.id.c_str(), plan_scene(c.spec).summary.c_str());
+        } catch (const std::exception& e) {
+          std::printf("%-28s cannot plan: %s\n", c.spec.id.c_str(), e.what());
+          rc = 1;
+        }
+      }
+      return rc;
     }
     if (*run || *reduce) {
       SweepSpec s;

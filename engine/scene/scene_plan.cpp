@@ -40,6 +40,8 @@ ScenePlan plan_scene(const CaseSpec& spec) {
   plan.contact_time_s = 2.0 * normal.impact.contact_duration_s;
 
   const double a = crater.max_contact_radius_m;
+  plan.ode_contact_radius_m = a;
+  plan.ode_crater_depth_m = crater.impact.crater_depth_m;
   const double spread = spec.impacts.pattern == ImpactPattern::footprint ? spec.impacts.footprint_radius_m : 0.0;
   // The lip, its pile-up and the damaged ring lie outside the contact radius:
   // one radius of margin, at least 3 spacings. (Half a radius let damage
@@ -61,9 +63,13 @@ ScenePlan plan_scene(const CaseSpec& spec) {
   // and the damaged layer under it, whose maximum lies near the depth of
   // Hertz's maximum shear (0.48 a): one contact radius, at least 2 spacings.
   // (2 d + 2 s let damage reach the tied bottom layer at 30 deg, 90 and 105 m/s.)
-  plan.zone_depth_m = fp.zone_depth_m > 0
-                          ? whole_spacings(fp.zone_depth_m, s)
-                          : whole_spacings(2.0 * crater.impact.crater_depth_m + std::max(2.0 * s, a), s);
+  // At shallow angles the crater is too shallow for that to reach under the
+  // damage, so never less than 1.5 a: at 15 deg, 75 m/s the first impact left
+  // D = 0.2 at 1.1-1.3 a, and five of them failed a particle at 1.3 a.
+  plan.zone_depth_m =
+      fp.zone_depth_m > 0
+          ? whole_spacings(fp.zone_depth_m, s)
+          : whole_spacings(std::max(2.0 * crater.impact.crater_depth_m + std::max(2.0 * s, a), 1.5 * a), s);
 
   // Impacts follow each other without free flight: the last starts after N-1 contacts.
   const double t_last = (spec.impacts.count - 1) * plan.contact_time_s;
@@ -77,10 +83,10 @@ ScenePlan plan_scene(const CaseSpec& spec) {
 
   char buf[400];
   std::snprintf(buf, sizeof buf,
-                "zone %.0f x %.0f x %.0f um (%s), block %.2f x %.2f mm (%s), contact ~%.2f us, end ~%.2f us, "
+                "zone %.0f x %.0f x %.0f um (%s; ODE contact radius %.0f um, crater depth %.1f um), block %.2f x %.2f mm (%s), contact ~%.2f us, end ~%.2f us, "
                 "reflections back after %.2f us",
                 2e6 * plan.zone_half_width_x_m, 1e6 * plan.zone_half_width_y_m, 1e6 * plan.zone_depth_m,
-                fp.zone_half_width_m > 0 ? "given" : "ODE crater + margin", 1e3 * plan.block_half_width_m,
+                fp.zone_half_width_m > 0 ? "given" : "ODE crater + margin", 1e6 * a, 1e6 * plan.ode_crater_depth_m, 1e3 * plan.block_half_width_m,
                 1e3 * plan.block_depth_m,
                 sp.block_half_width_m > 0 ? "given"
                 : fp.clearance == WaveClearance::run ? "no reflection before the run ends"

@@ -22,6 +22,8 @@ struct ScenePlan {
   double end_time_s = 0;             // expected end of the run
   double clearance_time_s = 0;       // earliest return of a wave reflected off the outer faces
   double wave_speed_m_s = 0;         // elastic P-wave speed of the target
+  double ode_contact_radius_m = 0;   // the ODE estimate the zone is sized from
+  double ode_crater_depth_m = 0;
   std::string summary;               // one line: what was sized and why
 };
 

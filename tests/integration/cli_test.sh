@@ -26,6 +26,9 @@ done < <(/usr/bin/python3 -c 'import json,sys; [print(k, v, sep="\t") for k, v i
 n=$("$bin" expand "$root/cases/paper-ti64.json" | wc -l)
 [ "$n" -eq 24 ] && ok || bad "expand gave $n cases, expected 24"
 "$bin" expand "$root/cases/paper-ti64.json" | grep -q '^a30_v075-' && ok || bad "no a30_v075 case id"
+n=$("$bin" plan "$root/cases/paper-ti64.json" | grep -c ' zone [0-9]* x [0-9]* x [0-9]* um (ODE crater + margin')
+[ "$n" -eq 24 ] && ok || bad "plan gave $n planned scenes, expected 24"
+"$bin" plan "$root/cases/paper-ti64-ode.json" | grep -q 'no scene to plan' && ok || bad "plan on the ode tier"
 
 "$bin" run "$root/cases/paper-ti64-ode.json" -o "$tmp/study" --no-plots -j 2 >"$tmp/run.out" 2>"$tmp/run.err"
 rc=$?
