@@ -56,6 +56,8 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
       model["params"]["settle_tolerance"] = q.settle_tolerance;
     if (q.settle && q.settle_rate_per_s != SphParams{}.settle_rate_per_s)
       model["params"]["settle_rate_per_s"] = q.settle_rate_per_s;
+    if (q.settle && q.settle_to_equilibrium != SphParams{}.settle_to_equilibrium)
+      model["params"]["settle_until"] = q.settle_to_equilibrium ? "equilibrium" : "rest";
     if (s.model.tier != Tier::sph) {
       const FeParams& f = s.model.fe;
       model["params"].update({{"zone_half_width_m", f.zone_half_width_m}, {"zone_depth_m", f.zone_depth_m},

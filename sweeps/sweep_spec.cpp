@@ -160,6 +160,9 @@ ModelSpec parse_model(JsonObjectReader& root) {
     q.settle = p.boolean_or("settle", q.settle);
     q.settle_tolerance = p.in_range_or("settle_tolerance", 1e-6, 0.1, q.settle_tolerance);
     q.settle_rate_per_s = p.in_range_or("settle_rate_per_s", 0.0, 1e10, q.settle_rate_per_s);  // 0: c_s / R
+    q.settle_to_equilibrium =
+        p.one_of_or("settle_until", {"rest", "equilibrium"}, q.settle_to_equilibrium ? "equilibrium" : "rest") ==
+        "equilibrium";
     q.heating = p.boolean_or("heating", q.heating);
     q.failure = p.boolean_or("failure", q.failure);
     q.friction_coefficient = p.in_range_or("friction_coefficient", 0.0, 2.0, q.friction_coefficient);

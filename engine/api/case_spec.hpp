@@ -58,6 +58,10 @@ struct SphParams {
   bool settle = true;
   double settle_tolerance = 1e-3;
   double settle_rate_per_s = 0;     // damping rate; 0: c_s / erodent radius
+  // "rest": the kinetic energy alone is below the tolerance; "equilibrium":
+  // the kinetic energy plus what the out-of-balance forces would give in one
+  // damping time (so an overdamped target still creeping is not at rest).
+  bool settle_to_equilibrium = false;
   bool heating = true, failure = true;
   double friction_coefficient = 0;  // Coulomb, sphere-target (the sphere spins); 0: frictionless
 };

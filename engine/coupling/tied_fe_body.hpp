@@ -42,6 +42,7 @@ class TiedFeBody : public sph::AttachedBody {
   void add_momentum(double out[3]) const override;
   double kinetic_energy() const override { return fe_.kinetic_energy(); }
   void scale_velocities(double factor) override;
+  double out_of_balance_energy(double tau) const override { return fe_.out_of_balance_energy(tau); }
 
  private:
   fe::FeBody& fe_;

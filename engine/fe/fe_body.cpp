@@ -252,6 +252,23 @@ double FeBody::kinetic_energy() const {
   return k;
 }
 
+double FeBody::out_of_balance_energy(double tau) const {
+  const std::size_t n = nodes();
+  double sum = 0;
+#pragma omp parallel for schedule(static) reduction(+ : sum)
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!(mass[a] > 0)) continue;
+    const double* fd = &fdamp_[3 * a];
+    const double F[3] = {fint_x_[a] + fd[0] + fext_x[a] + fcon_x[a], fint_y_[a] + fd[1] + fext_y[a] + fcon_y[a],
+                         fint_z_[a] + fd[2] + fext_z[a] + fcon_z[a]};
+    double f2 = 0;
+    for (int d = 0; d < 3; ++d)
+      if (!(fixed[a] & (1u << d))) f2 += F[d] * F[d];
+    sum += f2 / mass[a];
+  }
+  return 0.5 * tau * tau * sum;
+}
+
 double FeBody::internal_energy() const {
   double u = 0;
   for (std::size_t e = 0; e < elements(); ++e)

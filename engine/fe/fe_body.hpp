@@ -64,6 +64,10 @@ class FeBody {
   double stable_dt() const { return stable_dt_; }  // from the last compute_forces (cfl applied)
   const FeEnergy& energy() const { return energy_; }
   double kinetic_energy() const;
+  // The kinetic energy the forces of this step would give the free nodes in
+  // a time tau from rest, sum over free components of (F tau)^2 / 2m: what
+  // is left to move when the velocities are small but the forces are not.
+  double out_of_balance_energy(double tau) const;
   double internal_energy() const;
   double eroded_mass() const { return eroded_mass_; }
   const std::string& why() const { return why_; }

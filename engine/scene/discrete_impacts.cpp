@@ -224,8 +224,9 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
   // Settling: the damping rate is the crater's lowest mode, c_s / R (about
   // half critical for it); waves that would ring for microseconds through
   // the absorbing faces are gone in a few 1/rate. It runs after each impact
-  // until the target's kinetic energy is below the tolerance x one sphere's
-  // (bounded at 40 / rate), then the next sphere starts from the settled
+  // until the target's kinetic energy (at "equilibrium": plus the energy
+  // its out-of-balance forces would give in 1 / rate) is below the
+  // tolerance x one sphere's (bounded at 40 / rate), then the next sphere starts from the settled
   // surface; and at the end, before the crater and residual stress are read.
   const double settle_rate =
       sp.settle_rate_per_s > 0 ? sp.settle_rate_per_s
@@ -247,7 +248,8 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     solver.set_settling(settle_rate, solver.attached());
   };
   auto settled = [&] {  // true (and damping off) once at rest or at the bound
-    const double ke = solver.settling_kinetic_energy();
+    const double ke = solver.settling_kinetic_energy() +
+                      (sp.settle_to_equilibrium ? solver.settling_out_of_balance_energy() : 0.0);
     const bool at_rest = ke <= settle_energy;
     if (!at_rest && solver.time() - settle_start < settle_bound) return false;
     if (!at_rest) settle_unfinished_ke = std::max(settle_unfinished_ke, ke / solver.energy().initial * impacts_done);
@@ -364,8 +366,9 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     if (settle_unfinished_ke >= 0) {
       char buf[200];
       std::snprintf(buf, sizeof buf,
-                    "settling stopped at its bound with target kinetic energy %.3g x one sphere's (tolerance %.3g); ",
-                    settle_unfinished_ke, sp.settle_tolerance);
+                    "settling stopped at its bound with target %s energy %.3g x one sphere's (tolerance %.3g); ",
+                    sp.settle_to_equilibrium ? "kinetic + out-of-balance" : "kinetic", settle_unfinished_ke,
+                    sp.settle_tolerance);
       r.diagnostics += buf;
     }
     // Time spent settling does not count: there the damping takes out

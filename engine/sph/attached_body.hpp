@@ -44,6 +44,9 @@ class AttachedBody {
   // solver's settling damping; the solver books the energy removed).
   virtual double kinetic_energy() const = 0;
   virtual void scale_velocities(double factor) = 0;
+  // (F tau)^2 / 2m over its free degrees of freedom, with the forces of the
+  // last step (its driven particles' included): see FeBody.
+  virtual double out_of_balance_energy(double tau) const = 0;
 };
 
 }  // namespace erosion::sph

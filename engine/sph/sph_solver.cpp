@@ -482,6 +482,23 @@ double SphSolver::settling_kinetic_energy() const {
   return ke + (body_ ? body_->kinetic_energy() : 0.0);
 }
 
+double SphSolver::settling_out_of_balance_energy() const {
+  const std::size_t n = p_.n_real;
+  const double tau = settling_rate_ > 0 ? 1.0 / settling_rate_ : 0.0;
+  double sum = 0;
+#pragma omp parallel for schedule(static) reduction(+ : sum)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!damped_[i] || (p_.fixed[i] & kTied)) continue;  // a tied particle's force is its nodes'
+    const std::uint8_t f = p_.fixed[i];
+    double a2 = 0;
+    if (!(f & kFixX)) a2 += p_.ax[i] * p_.ax[i];
+    if (!(f & kFixY)) a2 += p_.ay[i] * p_.ay[i];
+    if (!(f & kFixZ)) a2 += p_.az[i] * p_.az[i];
+    sum += p_.mass[i] * a2;
+  }
+  return 0.5 * tau * tau * sum + (body_ ? body_->out_of_balance_energy(tau) : 0.0);
+}
+
 void SphSolver::settle_velocities() {
   const std::size_t n = p_.n_real;
   const double f = std::exp(-settling_rate_ * dt_);

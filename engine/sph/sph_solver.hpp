@@ -65,6 +65,10 @@ class SphSolver {
   void set_settling(double per_s, const std::vector<std::uint8_t>& damped);
   // Kinetic energy of the damped particles and the attached body.
   double settling_kinetic_energy() const;
+  // The same over the forces of the last step: sum of (F tau)^2 / 2m, tau =
+  // 1 / settling rate, the kinetic energy the out-of-balance forces would
+  // give from rest within one damping time. Small only at equilibrium.
+  double settling_out_of_balance_energy() const;
   void initialize();           // after particles are placed: lists, forces, dt
   StepStatus step();           // one explicit step
   double time() const { return time_; }

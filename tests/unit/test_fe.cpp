@@ -237,3 +237,17 @@ TEST_CASE("Absorbing face: plane P and S pulses reflect less than 5 % of their e
   CHECK(p_free > 0.9);  // a free (undamped) face gives it back
   CHECK(s_free > 0.9);
 }
+
+TEST_CASE("Out-of-balance energy of a body at rest is (F tau)^2 / 2m over the free components", "[fe][settling]") {
+  FeBody b(elastic_ti64(), FeOptions{}, column(10e-6, 4, false));
+  b.compute_forces(0.0, 0.0);  // undeformed and at rest: no internal or damper force
+  REQUIRE(b.out_of_balance_energy(1e-7) < 1e-30);
+  const double tau = 1e-7, F = 0.3;  // N
+  const std::size_t free_node = 0, held_node = 1;
+  b.fixed[held_node] = kNodeFixZ;
+  b.fext_z[free_node] = F;
+  b.fext_x[held_node] = F;  // held in z only: x counts
+  b.fext_z[held_node] = F;  // does not
+  const double expected = 0.5 * tau * tau * F * F * (1.0 / b.mass[free_node] + 1.0 / b.mass[held_node]);
+  CHECK(b.out_of_balance_energy(tau) == Approx(expected).epsilon(1e-12));
+}
