@@ -89,6 +89,13 @@ TEST_CASE("Every scene and time-step parameter enters the hash; defaults keep th
   nlohmann::json unsettled = base;
   unsettled["model"]["params"]["settle"] = false;
   CHECK(expand_sweep(parse_sweep_spec(unsettled, cases_dir))[0].param_hash != id);
+  auto hash_until = [&](const char* until) {
+    nlohmann::json j = base;
+    j["model"]["params"]["settle_until"] = until;
+    return expand_sweep(parse_sweep_spec(j, cases_dir))[0].param_hash;
+  };
+  CHECK(hash_until("equilibrium") != id);
+  CHECK(hash_until("rest") == id);
 }
 
 TEST_CASE("from/to/step grids are inclusive and float-safe", "[unit][expand]") {
