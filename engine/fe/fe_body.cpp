@@ -12,16 +12,33 @@ namespace {
 
 constexpr int kFaceNodes[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
 
+// Elements updated in lock step by the element loop: one per lane of a GCC
+// vector (plain SSE2 with the default flags, no -march needed). The vector
+// code does per lane what the scalar code did, so the results are bitwise the
+// same; per-lane calls (sqrt, cbrt, the material update) go through lanes().
+constexpr int kLanes = 2;
+typedef double Lanes __attribute__((vector_size(8 * kLanes)));
+
+inline double lane_max(double a, double b) { return std::max(a, b); }
+inline Lanes lane_max(Lanes a, Lanes b) { return a < b ? b : a; }  // as std::max: b only if a < b
+inline double lane_sqrt(double a) { return std::sqrt(a); }
+inline Lanes lane_sqrt(Lanes a) {
+  Lanes r;
+  for (int l = 0; l < kLanes; ++l) r[l] = std::sqrt(a[l]);
+  return r;
+}
+
 // Largest face area of a hexahedron (half the cross product of the diagonals).
-double largest_face_area(const double* x, const double* y, const double* z) {
-  double best = 0;
+template <class T>
+T largest_face_area(const T* x, const T* y, const T* z) {
+  T best{};
   for (const auto& f : kFaceNodes) {
-    const double d1[3] = {x[f[2]] - x[f[0]], y[f[2]] - y[f[0]], z[f[2]] - z[f[0]]};
-    const double d2[3] = {x[f[3]] - x[f[1]], y[f[3]] - y[f[1]], z[f[3]] - z[f[1]]};
-    const double c[3] = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2], d1[0] * d2[1] - d1[1] * d2[0]};
-    best = std::max(best, c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    const T d1[3] = {x[f[2]] - x[f[0]], y[f[2]] - y[f[0]], z[f[2]] - z[f[0]]};
+    const T d2[3] = {x[f[3]] - x[f[1]], y[f[3]] - y[f[1]], z[f[3]] - z[f[1]]};
+    const T c[3] = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2], d1[0] * d2[1] - d1[1] * d2[0]};
+    best = lane_max(best, c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
   }
-  return 0.5 * std::sqrt(best);  // one root for the largest of the six
+  return 0.5 * lane_sqrt(best);  // one root for the largest of the six
 }
 
 }  // namespace
@@ -87,84 +104,123 @@ bool FeBody::compute_forces(double dt, double time) {
   const std::size_t E = elements(), n = nodes();
   const double hg = opt_.hourglass, q1 = opt_.bulk_q1, q2 = opt_.bulk_q2, min_ratio = opt_.min_volume_ratio;
   const std::int32_t* conn = mesh_.conn.data();
+  // wave_speed(rho) = sqrt(stiffness / max(rho, rho0)), its numerator hoisted.
+  const double stiffness = model_.rho0 * model_.eos.C0_m_s * model_.eos.C0_m_s + 4.0 / 3.0 * model_.G;
   double best_dt = 1e300;
   long bad = -1, crushed = -1;
   double bad_ratio = 0, crushed_ratio = 0;
   int erode_count = 0;
+  const std::size_t blocks = (E + kLanes - 1) / kLanes;
 #pragma omp parallel for schedule(static) reduction(min : best_dt) reduction(+ : erode_count)
-  for (std::size_t e = 0; e < E; ++e) {
-    if (!alive[e]) continue;
-    double ex[8], ey[8], ez[8], ux[8], uy[8], uz[8], gx[8], gy[8], gz[8];
-    for (int a = 0; a < 8; ++a) {
-      const std::int32_t k = conn[8 * e + a];
-      ex[a] = x[k]; ey[a] = y[k]; ez[a] = z[k];
-      ux[a] = vx[k]; uy[a] = vy[k]; uz[a] = vz[k];
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
+    // Lanes past the last element repeat it, inactive (nothing written).
+    std::size_t el[kLanes];
+    bool active[kLanes], any = false;
+    for (int l = 0; l < kLanes; ++l) {
+      el[l] = std::min(kLanes * blk + l, E - 1);
+      active[l] = kLanes * blk + l < E && alive[el[l]];
+      any |= active[l];
     }
-    const double V = hex_volume_gradient(ex, ey, ez, gx, gy, gz);
-    const double V0 = element_mass[e] / model_.rho0;
-    if (!(V > min_ratio * V0)) {
+    if (!any) continue;
+    // Gather the nodes.
+    Lanes ex[8], ey[8], ez[8], ux[8], uy[8], uz[8], gx[8], gy[8], gz[8];
+    for (int l = 0; l < kLanes; ++l)
+      for (int a = 0; a < 8; ++a) {
+        const std::int32_t k = conn[8 * el[l] + a];
+        ex[a][l] = x[k]; ey[a][l] = y[k]; ez[a][l] = z[k];
+        ux[a][l] = vx[k]; uy[a][l] = vy[k]; uz[a][l] = vz[k];
+      }
+    // Kinematics: volume, its gradient, the velocity gradient.
+    const Lanes V = hex_volume_gradient(ex, ey, ez, gx, gy, gz);
+    for (int l = 0; l < kLanes; ++l) {
+      if (!active[l]) continue;
+      const double V0 = element_mass[el[l]] / model_.rho0;
+      if (!(V[l] > min_ratio * V0)) {
+        active[l] = false;
 #pragma omp critical(fe_bad_element)
-      if (bad < 0 || static_cast<long>(e) < bad) { bad = static_cast<long>(e); bad_ratio = V / V0; }
-      continue;
+        if (bad < 0 || static_cast<long>(el[l]) < bad) { bad = static_cast<long>(el[l]); bad_ratio = V[l] / V0; }
+      }
     }
-    const double inv_v = 1.0 / V;
-    double L[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    const Lanes inv_v = 1.0 / V;
+    Lanes L[9] = {};
     for (int a = 0; a < 8; ++a) {
-      const double bx = gx[a] * inv_v, by = gy[a] * inv_v, bz = gz[a] * inv_v;
+      const Lanes bx = gx[a] * inv_v, by = gy[a] * inv_v, bz = gz[a] * inv_v;
       L[0] += ux[a] * bx; L[1] += ux[a] * by; L[2] += ux[a] * bz;
       L[3] += uy[a] * bx; L[4] += uy[a] * by; L[5] += uy[a] * bz;
       L[6] += uz[a] * bx; L[7] += uz[a] * by; L[8] += uz[a] * bz;
     }
-    if (dt > 0) update_material_point(model_, mat, e, L, dt, element_mass[e] * inv_v);
-    if (mat.failed[e]) ++erode_count;
-    const double rho = mat.density[e], c = model_.wave_speed(rho);
-    const double trD = L[0] + L[4] + L[8];
+    // Material update, one element at a time; then its state back into lanes.
+    Lanes rho{}, pressure{}, s[6] = {}, ell{};
+    for (int l = 0; l < kLanes; ++l) {
+      const std::size_t e = el[l];
+      if (active[l]) {
+        double Ll[9];
+        for (int i = 0; i < 9; ++i) Ll[i] = L[i][l];
+        if (dt > 0) update_material_point(model_, mat, e, Ll, dt, element_mass[e] * inv_v[l]);
+        if (mat.failed[e]) ++erode_count;
+      }
+      rho[l] = mat.density[e];
+      pressure[l] = mat.pressure[e];
+      s[0][l] = mat.sxx[e]; s[1][l] = mat.syy[e]; s[2][l] = mat.szz[e];
+      s[3][l] = mat.sxy[e]; s[4][l] = mat.syz[e]; s[5][l] = mat.szx[e];
+      ell[l] = std::cbrt(V[l]);
+    }
+    const Lanes c = lane_sqrt(stiffness / lane_max(rho, Lanes{} + model_.rho0));
+    const Lanes trD = L[0] + L[4] + L[8];
     // Bulk viscosity on the critical length (as the time step below): V^(1/3)
     // would overdamp thin plate-like elements of a graded mesh into instability
     // (10 um fine zone in an 18.7 mm block: unstable within 100 steps).
-    const double lc = V / largest_face_area(ex, ey, ez);
-    const double q = trD < 0 ? rho * lc * (q1 * lc * trD * trD - q2 * c * trD) : 0.0;
-    const double pq = mat.pressure[e] + q;
-    const double ell = std::cbrt(V);
-    const double sxx = mat.sxx[e] - pq, syy = mat.syy[e] - pq, szz = mat.szz[e] - pq;
-    const double sxy = mat.sxy[e], syz = mat.syz[e], szx = mat.szx[e];
-    double* f = &corner_force_[24 * e];
+    const Lanes lc = V / largest_face_area(ex, ey, ez);
+    const Lanes q = trD < 0 ? rho * lc * (q1 * lc * trD * trD - q2 * c * trD) : Lanes{};
+    const Lanes pq = pressure + q;
+    const Lanes sxx = s[0] - pq, syy = s[1] - pq, szz = s[2] - pq;
+    const Lanes sxy = s[3], syz = s[4], szx = s[5];
+    // Corner forces, accumulated on the stack and stored once.
+    Lanes fx[8], fy[8], fz[8];
     for (int a = 0; a < 8; ++a) {  // f_a = -sigma dV/dx_a
-      f[3 * a] = -(sxx * gx[a] + sxy * gy[a] + szx * gz[a]);
-      f[3 * a + 1] = -(sxy * gx[a] + syy * gy[a] + syz * gz[a]);
-      f[3 * a + 2] = -(szx * gx[a] + syz * gy[a] + szz * gz[a]);
+      fx[a] = -(sxx * gx[a] + sxy * gy[a] + szx * gz[a]);
+      fy[a] = -(sxy * gx[a] + syy * gy[a] + syz * gz[a]);
+      fz[a] = -(szx * gx[a] + syz * gy[a] + szz * gz[a]);
     }
     // Viscous hourglass control: the hourglass modes of the velocity,
     // orthogonal to the linear field (gamma = Gamma - (Gamma . x) b), resisted
     // with a force proportional to rho c V^(2/3).
-    const double coef = 0.25 * hg * rho * c * ell * ell;
-    double power = 0;
+    const Lanes coef = 0.25 * hg * rho * c * ell * ell;
+    Lanes power{};
 #pragma GCC unroll 4
     for (int m = 0; m < 4; ++m) {
       const double* G = kHourglassBase[m];
-      double hx = 0, hy = 0, hz = 0;
+      Lanes hx{}, hy{}, hz{};
       for (int a = 0; a < 8; ++a) { hx += G[a] * ex[a]; hy += G[a] * ey[a]; hz += G[a] * ez[a]; }
-      double gam[8], qx = 0, qy = 0, qz = 0;
+      Lanes gam[8], qx{}, qy{}, qz{};
       for (int a = 0; a < 8; ++a) {
         gam[a] = G[a] - (hx * gx[a] + hy * gy[a] + hz * gz[a]) * inv_v;
         qx += gam[a] * ux[a]; qy += gam[a] * uy[a]; qz += gam[a] * uz[a];
       }
       for (int a = 0; a < 8; ++a) {
-        f[3 * a] -= coef * gam[a] * qx;
-        f[3 * a + 1] -= coef * gam[a] * qy;
-        f[3 * a + 2] -= coef * gam[a] * qz;
+        fx[a] -= coef * gam[a] * qx;
+        fy[a] -= coef * gam[a] * qy;
+        fz[a] -= coef * gam[a] * qz;
       }
       power += coef * (qx * qx + qy * qy + qz * qz);
     }
-    hg_power_[e] = power;
-    q_power_[e] = -q * V * trD;
     // Element step: the critical length over the speed, with the bulk viscosity's share.
-    if (lc < opt_.min_length_ratio * length0_[e]) {
+    const Lanes Q = trD < 0 ? q1 * lc * -trD + q2 * c : Lanes{};
+    const Lanes step = lc / (Q + lane_sqrt(Q * Q + c * c));
+    // Results of the active lanes out.
+    for (int l = 0; l < kLanes; ++l) {
+      if (!active[l]) continue;
+      const std::size_t e = el[l];
+      double* f = &corner_force_[24 * e];
+      for (int a = 0; a < 8; ++a) { f[3 * a] = fx[a][l]; f[3 * a + 1] = fy[a][l]; f[3 * a + 2] = fz[a][l]; }
+      hg_power_[e] = power[l];
+      q_power_[e] = -q[l] * V[l] * trD[l];
+      if (lc[l] < opt_.min_length_ratio * length0_[e]) {
 #pragma omp critical(fe_bad_element)
-      if (crushed < 0 || static_cast<long>(e) < crushed) { crushed = static_cast<long>(e); crushed_ratio = lc / length0_[e]; }
+        if (crushed < 0 || static_cast<long>(e) < crushed) { crushed = static_cast<long>(e); crushed_ratio = lc[l] / length0_[e]; }
+      }
+      best_dt = std::min(best_dt, step[l]);
     }
-    const double Q = trD < 0 ? q1 * lc * -trD + q2 * c : 0.0;
-    best_dt = std::min(best_dt, lc / (Q + std::sqrt(Q * Q + c * c)));
   }
   if (bad >= 0) {
     char buf[200];

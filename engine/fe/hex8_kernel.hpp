@@ -24,19 +24,25 @@ constexpr double kHourglassBase[4][8] = {{1, -1, 1, -1, 1, -1, 1, -1},
                                          {1, -1, -1, 1, -1, 1, 1, -1},
                                          {-1, 1, -1, 1, 1, -1, 1, -1}};
 
+// The kernels below are templates on the number type T: double for one
+// element, or a GCC vector of doubles (fe_body.cpp) for several elements in
+// lock step, one per lane. Each lane does exactly the scalar operations in the
+// same order, so both give the same bits.
+
 // 12 dV/dx_0 in terms of the y and z coordinates, relabelled by p.
-inline double twelve_dvdx0(const double* y, const double* z, const int* p) {
-  const double y1 = y[p[1]], y2 = y[p[2]], y3 = y[p[3]], y4 = y[p[4]], y5 = y[p[5]], y7 = y[p[7]];
-  const double z1 = z[p[1]], z2 = z[p[2]], z3 = z[p[3]], z4 = z[p[4]], z5 = z[p[5]], z7 = z[p[7]];
+template <class T>
+inline T twelve_dvdx0(const T* y, const T* z, const int* p) {
+  const T y1 = y[p[1]], y2 = y[p[2]], y3 = y[p[3]], y4 = y[p[4]], y5 = y[p[5]], y7 = y[p[7]];
+  const T z1 = z[p[1]], z2 = z[p[2]], z3 = z[p[3]], z4 = z[p[4]], z5 = z[p[5]], z7 = z[p[7]];
   return y1 * (z4 + z5 - z2 - z3) + y2 * (z1 - z3) + y3 * (z1 + z2 - z4 - z7) + y4 * (z3 + z7 - z1 - z5) +
          y5 * (z4 - z1) + y7 * (z3 - z4);
 }
 
 // Volume gradient dV/dx_a (gx, gy, gz per node) and the volume.
-inline double hex_volume_gradient(const double* x, const double* y, const double* z, double* gx, double* gy,
-                                  double* gz) {
+template <class T>
+inline T hex_volume_gradient(const T* x, const T* y, const T* z, T* gx, T* gy, T* gz) {
   constexpr double twelfth = 1.0 / 12.0;
-  double v = 0;
+  T v{};
 #pragma GCC unroll 8
   for (int a = 0; a < 8; ++a) {  // unrolled: the relabelling folds into fixed offsets
     const int* p = kHexRotation[a];
