@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include <omp.h>
-
 #include "fe/hex8_kernel.hpp"
 
 namespace erosion::fe {
@@ -88,19 +86,6 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
   node_corner_.resize(mesh_.conn.size());
   std::vector<std::int32_t> fill(node_start_.begin(), node_start_.end() - 1);
   for (std::size_t c = 0; c < mesh_.conn.size(); ++c) node_corner_[fill[mesh_.conn[c]]++] = static_cast<std::int32_t>(c);
-  // First and last element of each node (-1: none), and the nodes ordered by
-  // their last element, for the gather fused into the element loop.
-  node_first_elem_.assign(n, -1);
-  node_last_elem_.assign(n, -1);
-  for (std::size_t a = 0; a < n; ++a)
-    if (node_start_[a + 1] > node_start_[a]) {  // corners are in increasing order
-      node_first_elem_[a] = node_corner_[node_start_[a]] / 8;
-      node_last_elem_[a] = node_corner_[node_start_[a + 1] - 1] / 8;
-    }
-  gather_order_.resize(n);
-  for (std::size_t a = 0; a < n; ++a) gather_order_[a] = static_cast<std::int32_t>(a);
-  std::stable_sort(gather_order_.begin(), gather_order_.end(),
-                   [&](std::int32_t a, std::int32_t b) { return node_last_elem_[a] < node_last_elem_[b]; });
   // Dampers: a quarter of each boundary face's area to each of its nodes.
   damp_c_.assign(3 * n, 0.0);
   fdamp_.assign(3 * n, 0.0);
@@ -126,35 +111,8 @@ bool FeBody::compute_forces(double dt, double time) {
   double bad_ratio = 0, crushed_ratio = 0;
   int erode_count = 0;
   const std::size_t blocks = (E + kLanes - 1) / kLanes;
-  // Node force: the sum of its corner forces in corner order (the same for any
-  // thread count), and its damper force.
-  auto gather_node = [&](std::int32_t a) {
-    double fx = 0, fy = 0, fz = 0;
-    for (std::int32_t c = node_start_[a]; c < node_start_[a + 1]; ++c) {
-      const double* f = &corner_force_[3 * node_corner_[c]];
-      fx += f[0]; fy += f[1]; fz += f[2];
-    }
-    fint_x_[a] = fx; fint_y_[a] = fy; fint_z_[a] = fz;
-    fdamp_[3 * a] = -damp_c_[3 * a] * vx[a];
-    fdamp_[3 * a + 1] = -damp_c_[3 * a + 1] * vy[a];
-    fdamp_[3 * a + 2] = -damp_c_[3 * a + 2] * vz[a];
-  };
-  // Index in gather_order_ of the first node whose last element is >= e.
-  auto first_node_ending_at_or_after = [&](std::size_t e) {
-    return std::partition_point(gather_order_.begin(), gather_order_.end(),
-                                [&](std::int32_t a) { return node_last_elem_[a] < static_cast<std::int64_t>(e); }) -
-           gather_order_.begin();
-  };
-#pragma omp parallel reduction(min : best_dt) reduction(+ : erode_count)
-  {
-  // Each thread takes a contiguous range of element blocks (as schedule(static)).
-  const std::size_t nt = omp_get_num_threads(), t = omp_get_thread_num();
-  const std::size_t b_begin = blocks * t / nt, b_end = blocks * (t + 1) / nt;
-  const std::size_t e_begin = std::min(kLanes * b_begin, E), e_end = std::min(kLanes * b_end, E);
-  const std::ptrdiff_t j_begin = t == 0 ? 0 : first_node_ending_at_or_after(e_begin),
-                       j_end = t + 1 == nt ? static_cast<std::ptrdiff_t>(n) : first_node_ending_at_or_after(e_end);
-  std::ptrdiff_t j = first_node_ending_at_or_after(e_begin);
-  auto element_block = [&](std::size_t blk) {
+#pragma omp parallel for schedule(static) reduction(min : best_dt) reduction(+ : erode_count)
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
     // Lanes past the last element repeat it, inactive (nothing written).
     std::size_t el[kLanes];
     bool active[kLanes], any = false;
@@ -163,7 +121,7 @@ bool FeBody::compute_forces(double dt, double time) {
       active[l] = kLanes * blk + l < E && alive[el[l]];
       any |= active[l];
     }
-    if (!any) return;
+    if (!any) continue;
     // Gather the nodes.
     Lanes ex[8], ey[8], ez[8], ux[8], uy[8], uz[8], gx[8], gy[8], gz[8];
     for (int l = 0; l < kLanes; ++l)
@@ -254,35 +212,15 @@ bool FeBody::compute_forces(double dt, double time) {
       if (!active[l]) continue;
       const std::size_t e = el[l];
       double* f = &corner_force_[24 * e];
-      if (mat.failed[e]) {  // failed in this step: eroded below, no forces (gathered before that)
-        std::fill(f, f + 24, 0.0);
-        hg_power_[e] = q_power_[e] = 0;
-      } else {
-        for (int a = 0; a < 8; ++a) { f[3 * a] = fx[a][l]; f[3 * a + 1] = fy[a][l]; f[3 * a + 2] = fz[a][l]; }
-        hg_power_[e] = power[l];
-        q_power_[e] = -q[l] * V[l] * trD[l];
-      }
+      for (int a = 0; a < 8; ++a) { f[3 * a] = fx[a][l]; f[3 * a + 1] = fy[a][l]; f[3 * a + 2] = fz[a][l]; }
+      hg_power_[e] = power[l];
+      q_power_[e] = -q[l] * V[l] * trD[l];
       if (lc[l] < opt_.min_length_ratio * length0_[e]) {
 #pragma omp critical(fe_bad_element)
         if (crushed < 0 || static_cast<long>(e) < crushed) { crushed = static_cast<long>(e); crushed_ratio = lc[l] / length0_[e]; }
       }
       best_dt = std::min(best_dt, step[l]);
     }
-  };
-  // Elements in chunks; after each chunk, the nodes all of whose elements are
-  // done (by this thread) are gathered while their corner forces are in cache.
-  constexpr std::size_t kChunkBlocks = 128;
-  for (std::size_t c0 = b_begin; c0 < b_end; c0 += kChunkBlocks) {
-    const std::size_t c1 = std::min(c0 + kChunkBlocks, b_end);
-    for (std::size_t blk = c0; blk < c1; ++blk) element_block(blk);
-    const std::int64_t done = static_cast<std::int64_t>(std::min(kLanes * c1, E));
-    for (; j < j_end && node_last_elem_[gather_order_[j]] < done; ++j)
-      if (node_first_elem_[gather_order_[j]] >= static_cast<std::int64_t>(e_begin)) gather_node(gather_order_[j]);
-  }
-  // Nodes shared with the previous thread's range (or with no element), once all are done.
-#pragma omp barrier
-  for (std::ptrdiff_t i = j_begin; i < j_end; ++i)
-    if (node_first_elem_[gather_order_[i]] < static_cast<std::int64_t>(e_begin)) gather_node(gather_order_[i]);
   }
   if (bad >= 0) {
     char buf[200];
@@ -313,6 +251,18 @@ bool FeBody::compute_forces(double dt, double time) {
   for (std::size_t e = 0; e < E; ++e) { hg_sum += hg_power_[e]; q_sum += q_power_[e]; }
   energy_.hourglass += hg_sum * dt;
   energy_.viscous += q_sum * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    double fx = 0, fy = 0, fz = 0;
+    for (std::int32_t c = node_start_[a]; c < node_start_[a + 1]; ++c) {
+      const double* f = &corner_force_[3 * node_corner_[c]];
+      fx += f[0]; fy += f[1]; fz += f[2];
+    }
+    fint_x_[a] = fx; fint_y_[a] = fy; fint_z_[a] = fz;
+    fdamp_[3 * a] = -damp_c_[3 * a] * vx[a];
+    fdamp_[3 * a + 1] = -damp_c_[3 * a + 1] * vy[a];
+    fdamp_[3 * a + 2] = -damp_c_[3 * a + 2] * vz[a];
+  }
   stable_dt_ = opt_.cfl * best_dt;
   return true;
 }

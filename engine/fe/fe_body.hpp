@@ -83,8 +83,6 @@ class FeBody {
   std::vector<double> damp_c_;                  // 3 per node: damping coefficient per axis [N s/m]
   std::vector<double> fdamp_;                   // 3 per node
   std::vector<std::int32_t> node_start_, node_corner_;  // node -> (element * 8 + corner)
-  std::vector<std::int64_t> node_first_elem_, node_last_elem_;  // per node (-1: no element)
-  std::vector<std::int32_t> gather_order_;      // nodes by their last element
   std::vector<double> hg_power_, q_power_;      // per element, this step
   std::vector<double> length0_;                 // per element: initial critical length V / A_max
   double stable_dt_ = 0;
