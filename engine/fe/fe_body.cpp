@@ -98,6 +98,16 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
         for (int d = 0; d < 3; ++d) damp_c_[3 * k + d] += q * (d == axis ? cp : cs);
     }
   }
+  // The dampers are explicit (v *= 1 - c dt / m over a step): stable for
+  // c dt / m < 2, and not oscillating for c dt / m <= 1, which is the limit
+  // kept. It binds only where the smallest elements meet a corner of the
+  // damped faces (a uniform block: c dt / m = 2 cfl (1 + 2 c_s / c_p) = 2.4
+  // at a corner node with the element step), never in a graded block.
+  damper_dt_ = 1e300;
+  for (std::size_t a = 0; a < n; ++a)
+    for (int d = 0; d < 3; ++d)
+      if (damp_c_[3 * a + d] > 0) damper_dt_ = std::min(damper_dt_, mass[a] / damp_c_[3 * a + d]);
+  stable_dt_ = std::min(stable_dt_, damper_dt_);
 }
 
 bool FeBody::compute_forces(double dt, double time) {
@@ -263,7 +273,7 @@ bool FeBody::compute_forces(double dt, double time) {
     fdamp_[3 * a + 1] = -damp_c_[3 * a + 1] * vy[a];
     fdamp_[3 * a + 2] = -damp_c_[3 * a + 2] * vz[a];
   }
-  stable_dt_ = opt_.cfl * best_dt;
+  stable_dt_ = std::min(opt_.cfl * best_dt, damper_dt_);
   return true;
 }
 

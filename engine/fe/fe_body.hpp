@@ -61,7 +61,8 @@ class FeBody {
   // v += k (f_int + f_damp + f_ext + f_contact) / m; clears f_ext and f_contact.
   void kick(double k);
   void drift(double dt);
-  double stable_dt() const { return stable_dt_; }  // from the last compute_forces (cfl applied)
+  // From the last compute_forces: the element step with cfl applied, or the dampers' limit if smaller.
+  double stable_dt() const { return stable_dt_; }
   const FeEnergy& energy() const { return energy_; }
   double kinetic_energy() const;
   // The kinetic energy the forces of this step would give the free nodes in
@@ -86,6 +87,7 @@ class FeBody {
   std::vector<double> hg_power_, q_power_;      // per element, this step
   std::vector<double> length0_;                 // per element: initial critical length V / A_max
   double stable_dt_ = 0;
+  double damper_dt_ = 1e300;  // the dampers' own step limit (m / c at the stiffest node)
   double eroded_mass_ = 0;
   FeEnergy energy_;
   std::string why_;

@@ -251,3 +251,31 @@ TEST_CASE("Out-of-balance energy of a body at rest is (F tau)^2 / 2m over the fr
   const double expected = 0.5 * tau * tau * F * F * (1.0 / b.mass[free_node] + 1.0 / b.mass[held_node]);
   CHECK(b.out_of_balance_energy(tau) == Approx(expected).epsilon(1e-12));
 }
+
+TEST_CASE("Dampers on every face of a uniform block only take energy out, also at its corners", "[fe]") {
+  // Uniform elements up to the corners of the damped faces: there an explicit
+  // damper is the stiffest thing in the mesh (c dt / m = 2.4 at the element
+  // step), and it rang up to 1e22 m/s before the step respected it.
+  GradedBlockSpec s;
+  const double e = 10e-6;
+  s.half_width = s.fine_half_width = 3 * e;
+  s.depth = s.fine_depth = 6 * e;
+  s.fine_size = e;
+  s.growth = 1.0;
+  s.half_model = false;
+  FeBody b(elastic_ti64(), FeOptions{}, build_graded_block(s));
+  for (std::size_t a = 0; a < b.nodes(); ++a) {  // a smooth shear and compression
+    b.vx[a] = 0.5 * std::sin(M_PI * b.z[a] / (6 * e));
+    b.vz[a] = 0.3 * std::cos(M_PI * b.x[a] / (6 * e));
+  }
+  const double e0 = b.kinetic_energy();
+  double worst = 0;
+  run(b, 400 * b.stable_dt(), [](double) {},
+      [&](double) { worst = std::max(worst, b.kinetic_energy() + b.internal_energy()); });
+  const FeEnergy& w = b.energy();
+  const double left = b.kinetic_energy() + b.internal_energy();
+  INFO("initial " << e0 << " J, largest " << worst << ", left " << left << ", absorbed " << w.boundary);
+  CHECK(worst <= e0 * (1 + 1e-3));  // dampers, hourglass and bulk viscosity only dissipate
+  CHECK(left < 0.2 * e0);           // most of it gone through the faces
+  CHECK(left + w.boundary + w.hourglass + w.viscous == Approx(e0).epsilon(0.02));  // and booked
+}
