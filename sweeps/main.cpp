@@ -156,6 +156,15 @@ int main(int argc, char** argv) {
     }
   }
 
+  // Loads SPEC into s; on a bad spec reports it and returns the exit code.
+  auto load_spec = [&](SweepSpec& s) {
+    try {
+      s = load_sweep_spec(spec_path);
+      return 0;
+    } catch (const InputError& e) {
+      return report_input_error(spec_path, e);
+    }
+  };
   try {
     if (*validate) {
       int rc = 0;
@@ -172,11 +181,7 @@ int main(int argc, char** argv) {
     }
     if (*expand) {
       SweepSpec s;
-      try {
-        s = load_sweep_spec(spec_path);
-      } catch (const InputError& e) {
-        return report_input_error(spec_path, e);
-      }
+      if (const int rc = load_spec(s)) return rc;
       const auto cases = expand_sweep(s);
       if (format == "json") {
         nlohmann::json out = nlohmann::json::array();
@@ -193,11 +198,7 @@ int main(int argc, char** argv) {
     }
     if (*plan) {
       SweepSpec s;
-      try {
-        s = load_sweep_spec(spec_path);
-      } catch (const InputError& e) {
-        return report_input_error(spec_path, e);
-      }
+      if (const int rc = load_spec(s)) return rc;
       int rc = 0;
       for (const auto& c : expand_sweep(s)) {
         const Tier t = c.spec.model.tier;
@@ -216,11 +217,7 @@ int main(int argc, char** argv) {
     }
     if (*run || *reduce) {
       SweepSpec s;
-      try {
-        s = load_sweep_spec(spec_path);
-      } catch (const InputError& e) {
-        return report_input_error(spec_path, e);
-      }
+      if (const int rc = load_spec(s)) return rc;
       if (*reduce) {
         std::string missing;
         if (!reduce_sweep(s, out_dir, missing)) {
