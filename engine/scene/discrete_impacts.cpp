@@ -226,8 +226,9 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
   // the absorbing faces are gone in a few 1/rate. It runs after each impact
   // until the target's kinetic energy (at "equilibrium": plus the energy
   // its out-of-balance forces would give in 1 / rate) is below the
-  // tolerance x one sphere's (bounded at 40 / rate), then the next sphere starts from the settled
-  // surface; and at the end, before the crater and residual stress are read.
+  // tolerance x one sphere's (bounded at 40 / rate), then the next sphere
+  // starts from the settled surface; and at the end, before the crater and
+  // residual stress are read.
   const double settle_rate =
       sp.settle_rate_per_s > 0 ? sp.settle_rate_per_s
                                : std::sqrt(spec.material.elastic.shear_modulus_pa / spec.material.density_kg_m3) / R;

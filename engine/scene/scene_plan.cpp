@@ -83,11 +83,11 @@ ScenePlan plan_scene(const CaseSpec& spec) {
 
   char buf[400];
   std::snprintf(buf, sizeof buf,
-                "zone %.0f x %.0f x %.0f um (%s; ODE contact radius %.0f um, crater depth %.1f um), block %.2f x %.2f mm (%s), contact ~%.2f us, end ~%.2f us, "
-                "reflections back after %.2f us",
+                "zone %.0f x %.0f x %.0f um (%s; ODE contact radius %.0f um, crater depth %.1f um), "
+                "block %.2f x %.2f mm (%s), contact ~%.2f us, end ~%.2f us, reflections back after %.2f us",
                 2e6 * plan.zone_half_width_x_m, 1e6 * plan.zone_half_width_y_m, 1e6 * plan.zone_depth_m,
-                fp.zone_half_width_m > 0 ? "given" : "ODE crater + margin", 1e6 * a, 1e6 * plan.ode_crater_depth_m, 1e3 * plan.block_half_width_m,
-                1e3 * plan.block_depth_m,
+                fp.zone_half_width_m > 0 ? "given" : "ODE crater + margin", 1e6 * a, 1e6 * plan.ode_crater_depth_m,
+                1e3 * plan.block_half_width_m, 1e3 * plan.block_depth_m,
                 sp.block_half_width_m > 0 ? "given"
                 : fp.clearance == WaveClearance::run ? "no reflection before the run ends"
                                                      : "no reflection within a contact",
