@@ -15,7 +15,8 @@ constexpr int kFaceNodes[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 
 // Elements updated in lock step by the element loop: one per lane of a GCC
 // vector (plain SSE2 with the default flags, no -march needed). The vector
 // code does per lane what the scalar code did, so the results are bitwise the
-// same; per-lane calls (sqrt, cbrt, the material update) go through lanes().
+// same; per-lane calls (sqrt, cbrt, the material update) take one lane at a
+// time (lane_sqrt, the loops over l).
 constexpr int kLanes = 2;
 typedef double Lanes __attribute__((vector_size(8 * kLanes)));
 
@@ -102,7 +103,8 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
   // c dt / m < 2, and not oscillating for c dt / m <= 1, which is the limit
   // kept. It binds only where the smallest elements meet a corner of the
   // damped faces (a uniform block: c dt / m = 2 cfl (1 + 2 c_s / c_p) = 2.4
-  // at a corner node with the element step), never in a graded block.
+  // at a corner node with the element step); not in the graded blocks of the
+  // erosion cases (the quick grid: the same steps in all 24 cases).
   damper_dt_ = 1e300;
   for (std::size_t a = 0; a < n; ++a)
     for (int d = 0; d < 3; ++d)
@@ -114,8 +116,8 @@ bool FeBody::compute_forces(double dt, double time) {
   const std::size_t E = elements(), n = nodes();
   const double hg = opt_.hourglass, q1 = opt_.bulk_q1, q2 = opt_.bulk_q2, min_ratio = opt_.min_volume_ratio;
   const std::int32_t* conn = mesh_.conn.data();
-  // wave_speed(rho) = sqrt(stiffness / max(rho, rho0)), its numerator hoisted.
-  const double stiffness = model_.rho0 * model_.eos.C0_m_s * model_.eos.C0_m_s + 4.0 / 3.0 * model_.G;
+  // wave_speed(rho) = sqrt(modulus / max(rho, rho0)), in the lanes.
+  const double stiffness = model_.wave_modulus();
   double best_dt = 1e300;
   long bad = -1, crushed = -1;
   double bad_ratio = 0, crushed_ratio = 0;
@@ -283,8 +285,8 @@ void FeBody::kick(double k) {
 #pragma omp parallel for schedule(static) reduction(+ : w_damp, w_con)
   for (std::size_t a = 0; a < n; ++a) {
     const double* fd = &fdamp_[3 * a];
-    const double F[3] = {fint_x_[a] + fd[0] + fext_x[a] + fcon_x[a], fint_y_[a] + fd[1] + fext_y[a] + fcon_y[a],
-                         fint_z_[a] + fd[2] + fext_z[a] + fcon_z[a]};
+    double F[3];
+    net_force(a, F);
     double* v[3] = {&vx[a], &vy[a], &vz[a]};
     const double inv_m = mass[a] > 0 ? 1.0 / mass[a] : 0.0;
     double mean[3];
@@ -324,9 +326,8 @@ double FeBody::out_of_balance_energy(double tau) const {
 #pragma omp parallel for schedule(static) reduction(+ : sum)
   for (std::size_t a = 0; a < n; ++a) {
     if (!(mass[a] > 0)) continue;
-    const double* fd = &fdamp_[3 * a];
-    const double F[3] = {fint_x_[a] + fd[0] + fext_x[a] + fcon_x[a], fint_y_[a] + fd[1] + fext_y[a] + fcon_y[a],
-                         fint_z_[a] + fd[2] + fext_z[a] + fcon_z[a]};
+    double F[3];
+    net_force(a, F);
     double f2 = 0;
     for (int d = 0; d < 3; ++d)
       if (!(fixed[a] & (1u << d))) f2 += F[d] * F[d];

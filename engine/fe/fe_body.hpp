@@ -86,6 +86,12 @@ class FeBody {
   std::vector<std::int32_t> node_start_, node_corner_;  // node -> (element * 8 + corner)
   std::vector<double> hg_power_, q_power_;      // per element, this step
   std::vector<double> length0_;                 // per element: initial critical length V / A_max
+  // The node's force of this step: internal + damper + external + contact.
+  void net_force(std::size_t a, double F[3]) const {
+    F[0] = fint_x_[a] + fdamp_[3 * a] + fext_x[a] + fcon_x[a];
+    F[1] = fint_y_[a] + fdamp_[3 * a + 1] + fext_y[a] + fcon_y[a];
+    F[2] = fint_z_[a] + fdamp_[3 * a + 2] + fext_z[a] + fcon_z[a];
+  }
   double stable_dt_ = 0;
   double damper_dt_ = 1e300;  // the dampers' own step limit (m / c at the stiffest node)
   double eroded_mass_ = 0;

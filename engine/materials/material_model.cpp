@@ -26,8 +26,7 @@ double MaterialModel::wave_speed(double density) const {
   // too small). In compression sqrt(K / rho) with the reference modulus; the
   // cold curve's tangent modulus was tried and made the fe tier's Hertz
   // impact noisier (energy error 0.28 % -> 1.6 %), not understood yet.
-  const double K = rho0 * eos.C0_m_s * eos.C0_m_s;
-  return std::sqrt((K + 4.0 / 3.0 * G) / std::max(density, rho0));
+  return std::sqrt(wave_modulus() / std::max(density, rho0));
 }
 
 void MaterialPoints::reset(std::size_t n, const MaterialModel& model) {

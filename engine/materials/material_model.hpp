@@ -35,6 +35,7 @@ struct MaterialModel {
   // EOS bulk modulus (DESIGN.md); never above the speed at rest. Used for
   // time steps, artificial viscosity and boundary impedances.
   double wave_speed(double density) const;
+  double wave_modulus() const { return rho0 * eos.C0_m_s * eos.C0_m_s + 4.0 / 3.0 * G; }  // its numerator
 };
 
 struct PointUpdateInfo {
