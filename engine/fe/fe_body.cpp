@@ -1,10 +1,15 @@
 #include "fe/fe_body.hpp"
 
+// The four-lane kernels pass AVX vectors between inlined templates only;
+// GCC's note that such a call would change the ABI without AVX does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "fe/hex8_kernel.hpp"
+
 
 namespace erosion::fe {
 
@@ -12,22 +17,29 @@ namespace {
 
 constexpr int kFaceNodes[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
 
-// Elements updated in lock step by the element loop: one per lane of a GCC
-// vector (plain SSE2 with the default flags, no -march needed). The vector
-// code does per lane what the scalar code did, so the results are bitwise the
-// same; per-lane calls (sqrt, cbrt, the material update) take one lane at a
-// time (lane_sqrt, the loops over l).
-constexpr int kLanes = 2;
-typedef double Lanes __attribute__((vector_size(8 * kLanes)));
+// N doubles in a GCC vector, one element per lane (SSE2 for 2, AVX for 4).
+template <int N>
+struct LanesOf;
+template <>
+struct LanesOf<2> {
+  typedef double type __attribute__((vector_size(16)));
+};
+template <>
+struct LanesOf<4> {
+  typedef double type __attribute__((vector_size(32)));
+};
 
+// Lane-wise max as std::max (b only if a < b), for doubles and GCC vectors.
 inline double lane_max(double a, double b) { return std::max(a, b); }
-inline Lanes lane_max(Lanes a, Lanes b) { return a < b ? b : a; }  // as std::max: b only if a < b
-inline double lane_sqrt(double a) { return std::sqrt(a); }
-inline Lanes lane_sqrt(Lanes a) {
-  Lanes r;
-  for (int l = 0; l < kLanes; ++l) r[l] = std::sqrt(a[l]);
+template <class V>
+inline V lane_max(V a, V b) { return a < b ? b : a; }
+template <class V>
+inline V lane_sqrt(V a) {
+  V r;
+  for (int l = 0; l < int(sizeof(V) / sizeof(double)); ++l) r[l] = std::sqrt(a[l]);
   return r;
 }
+inline double lane_sqrt(double a) { return std::sqrt(a); }
 
 // Largest face area of a hexahedron (half the cross product of the diagonals).
 template <class T>
@@ -112,128 +124,162 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
   stable_dt_ = std::min(stable_dt_, damper_dt_);
 }
 
-bool FeBody::compute_forces(double dt, double time) {
-  const std::size_t E = elements(), n = nodes();
+// One block of N elements (one per lane) of the element loop: kinematics,
+// material, bulk viscosity, hourglass control, corner forces and the element
+// step. Distortion goes to the shared flags (the lowest element number wins,
+// so the report does not depend on the threads).
+template <int N>
+void FeBody::update_element_block(std::size_t blk, double dt, double& best_dt, int& erode_count,
+                                  ElementFlags& flags) {
+  typedef typename LanesOf<N>::type Lanes;
+  const std::size_t E = elements();
   const double hg = opt_.hourglass, q1 = opt_.bulk_q1, q2 = opt_.bulk_q2, min_ratio = opt_.min_volume_ratio;
   const std::int32_t* conn = mesh_.conn.data();
   // wave_speed(rho) = sqrt(modulus / max(rho, rho0)), in the lanes.
   const double stiffness = model_.wave_modulus();
-  double best_dt = 1e300;
-  long bad = -1, crushed = -1;
-  double bad_ratio = 0, crushed_ratio = 0;
-  int erode_count = 0;
-  const std::size_t blocks = (E + kLanes - 1) / kLanes;
-#pragma omp parallel for schedule(static) reduction(min : best_dt) reduction(+ : erode_count)
-  for (std::size_t blk = 0; blk < blocks; ++blk) {
-    // Lanes past the last element repeat it, inactive (nothing written).
-    std::size_t el[kLanes];
-    bool active[kLanes], any = false;
-    for (int l = 0; l < kLanes; ++l) {
-      el[l] = std::min(kLanes * blk + l, E - 1);
-      active[l] = kLanes * blk + l < E && alive[el[l]];
-      any |= active[l];
-    }
-    if (!any) continue;
-    // Gather the nodes.
-    Lanes ex[8], ey[8], ez[8], ux[8], uy[8], uz[8], gx[8], gy[8], gz[8];
-    for (int l = 0; l < kLanes; ++l)
-      for (int a = 0; a < 8; ++a) {
-        const std::int32_t k = conn[8 * el[l] + a];
-        ex[a][l] = x[k]; ey[a][l] = y[k]; ez[a][l] = z[k];
-        ux[a][l] = vx[k]; uy[a][l] = vy[k]; uz[a][l] = vz[k];
-      }
-    // Kinematics: volume, its gradient, the velocity gradient.
-    const Lanes V = hex_volume_gradient(ex, ey, ez, gx, gy, gz);
-    for (int l = 0; l < kLanes; ++l) {
-      if (!active[l]) continue;
-      const double V0 = element_mass[el[l]] / model_.rho0;
-      if (!(V[l] > min_ratio * V0)) {
-        active[l] = false;
-#pragma omp critical(fe_bad_element)
-        if (bad < 0 || static_cast<long>(el[l]) < bad) { bad = static_cast<long>(el[l]); bad_ratio = V[l] / V0; }
-      }
-    }
-    const Lanes inv_v = 1.0 / V;
-    Lanes L[9] = {};
+  // Lanes past the last element repeat it, inactive (nothing written).
+  std::size_t el[N];
+  bool active[N], any = false;
+  for (int l = 0; l < N; ++l) {
+    el[l] = std::min(N * blk + l, E - 1);
+    active[l] = N * blk + l < E && alive[el[l]];
+    any |= active[l];
+  }
+  if (!any) return;
+  // Gather the nodes.
+  Lanes ex[8], ey[8], ez[8], ux[8], uy[8], uz[8], gx[8], gy[8], gz[8];
+  for (int l = 0; l < N; ++l)
     for (int a = 0; a < 8; ++a) {
-      const Lanes bx = gx[a] * inv_v, by = gy[a] * inv_v, bz = gz[a] * inv_v;
-      L[0] += ux[a] * bx; L[1] += ux[a] * by; L[2] += ux[a] * bz;
-      L[3] += uy[a] * bx; L[4] += uy[a] * by; L[5] += uy[a] * bz;
-      L[6] += uz[a] * bx; L[7] += uz[a] * by; L[8] += uz[a] * bz;
+      const std::int32_t k = conn[8 * el[l] + a];
+      ex[a][l] = x[k]; ey[a][l] = y[k]; ez[a][l] = z[k];
+      ux[a][l] = vx[k]; uy[a][l] = vy[k]; uz[a][l] = vz[k];
     }
-    // Material update, one element at a time; then its state back into lanes.
-    Lanes rho{}, pressure{}, s[6] = {}, ell{};
-    for (int l = 0; l < kLanes; ++l) {
-      const std::size_t e = el[l];
-      if (active[l]) {
-        double Ll[9];
-        for (int i = 0; i < 9; ++i) Ll[i] = L[i][l];
-        if (dt > 0) update_material_point(model_, mat, e, Ll, dt, element_mass[e] * inv_v[l]);
-        if (mat.failed[e]) ++erode_count;
-      }
-      rho[l] = mat.density[e];
-      pressure[l] = mat.pressure[e];
-      s[0][l] = mat.sxx[e]; s[1][l] = mat.syy[e]; s[2][l] = mat.szz[e];
-      s[3][l] = mat.sxy[e]; s[4][l] = mat.syz[e]; s[5][l] = mat.szx[e];
-      ell[l] = std::cbrt(V[l]);
-    }
-    const Lanes c = lane_sqrt(stiffness / lane_max(rho, Lanes{} + model_.rho0));
-    const Lanes trD = L[0] + L[4] + L[8];
-    // Bulk viscosity on the critical length (as the time step below): V^(1/3)
-    // would overdamp thin plate-like elements of a graded mesh into instability
-    // (10 um fine zone in an 18.7 mm block: unstable within 100 steps).
-    const Lanes lc = V / largest_face_area(ex, ey, ez);
-    const Lanes q = trD < 0 ? rho * lc * (q1 * lc * trD * trD - q2 * c * trD) : Lanes{};
-    const Lanes pq = pressure + q;
-    const Lanes sxx = s[0] - pq, syy = s[1] - pq, szz = s[2] - pq;
-    const Lanes sxy = s[3], syz = s[4], szx = s[5];
-    // Corner forces, accumulated on the stack and stored once.
-    Lanes fx[8], fy[8], fz[8];
-    for (int a = 0; a < 8; ++a) {  // f_a = -sigma dV/dx_a
-      fx[a] = -(sxx * gx[a] + sxy * gy[a] + szx * gz[a]);
-      fy[a] = -(sxy * gx[a] + syy * gy[a] + syz * gz[a]);
-      fz[a] = -(szx * gx[a] + syz * gy[a] + szz * gz[a]);
-    }
-    // Viscous hourglass control: the hourglass modes of the velocity,
-    // orthogonal to the linear field (gamma = Gamma - (Gamma . x) b), resisted
-    // with a force proportional to rho c V^(2/3).
-    const Lanes coef = 0.25 * hg * rho * c * ell * ell;
-    Lanes power{};
-#pragma GCC unroll 4
-    for (int m = 0; m < 4; ++m) {
-      const double* G = kHourglassBase[m];
-      Lanes hx{}, hy{}, hz{};
-      for (int a = 0; a < 8; ++a) { hx += G[a] * ex[a]; hy += G[a] * ey[a]; hz += G[a] * ez[a]; }
-      Lanes gam[8], qx{}, qy{}, qz{};
-      for (int a = 0; a < 8; ++a) {
-        gam[a] = G[a] - (hx * gx[a] + hy * gy[a] + hz * gz[a]) * inv_v;
-        qx += gam[a] * ux[a]; qy += gam[a] * uy[a]; qz += gam[a] * uz[a];
-      }
-      for (int a = 0; a < 8; ++a) {
-        fx[a] -= coef * gam[a] * qx;
-        fy[a] -= coef * gam[a] * qy;
-        fz[a] -= coef * gam[a] * qz;
-      }
-      power += coef * (qx * qx + qy * qy + qz * qz);
-    }
-    // Element step: the critical length over the speed, with the bulk viscosity's share.
-    const Lanes Q = trD < 0 ? q1 * lc * -trD + q2 * c : Lanes{};
-    const Lanes step = lc / (Q + lane_sqrt(Q * Q + c * c));
-    // Results of the active lanes out.
-    for (int l = 0; l < kLanes; ++l) {
-      if (!active[l]) continue;
-      const std::size_t e = el[l];
-      double* f = &corner_force_[24 * e];
-      for (int a = 0; a < 8; ++a) { f[3 * a] = fx[a][l]; f[3 * a + 1] = fy[a][l]; f[3 * a + 2] = fz[a][l]; }
-      hg_power_[e] = power[l];
-      q_power_[e] = -q[l] * V[l] * trD[l];
-      if (lc[l] < opt_.min_length_ratio * length0_[e]) {
+  // Kinematics: volume, its gradient, the velocity gradient.
+  const Lanes V = hex_volume_gradient(ex, ey, ez, gx, gy, gz);
+  for (int l = 0; l < N; ++l) {
+    if (!active[l]) continue;
+    const double V0 = element_mass[el[l]] / model_.rho0;
+    if (!(V[l] > min_ratio * V0)) {
+      active[l] = false;
 #pragma omp critical(fe_bad_element)
-        if (crushed < 0 || static_cast<long>(e) < crushed) { crushed = static_cast<long>(e); crushed_ratio = lc[l] / length0_[e]; }
+      if (flags.bad < 0 || static_cast<long>(el[l]) < flags.bad) {
+        flags.bad = static_cast<long>(el[l]);
+        flags.bad_ratio = V[l] / V0;
       }
-      best_dt = std::min(best_dt, step[l]);
     }
   }
+  const Lanes inv_v = 1.0 / V;
+  Lanes L[9] = {};
+  for (int a = 0; a < 8; ++a) {
+    const Lanes bx = gx[a] * inv_v, by = gy[a] * inv_v, bz = gz[a] * inv_v;
+    L[0] += ux[a] * bx; L[1] += ux[a] * by; L[2] += ux[a] * bz;
+    L[3] += uy[a] * bx; L[4] += uy[a] * by; L[5] += uy[a] * bz;
+    L[6] += uz[a] * bx; L[7] += uz[a] * by; L[8] += uz[a] * bz;
+  }
+  // Material update, one element at a time; then its state back into lanes.
+  Lanes rho{}, pressure{}, s[6] = {}, ell{}, c{};
+  for (int l = 0; l < N; ++l) {
+    const std::size_t e = el[l];
+    if (active[l]) {
+      double Ll[9];
+      for (int i = 0; i < 9; ++i) Ll[i] = L[i][l];
+      if (dt > 0) update_material_point(model_, mat, e, Ll, dt, element_mass[e] * inv_v[l]);
+      if (mat.failed[e]) ++erode_count;
+    }
+    rho[l] = mat.density[e];
+    pressure[l] = mat.pressure[e];
+    s[0][l] = mat.sxx[e]; s[1][l] = mat.syy[e]; s[2][l] = mat.szz[e];
+    s[3][l] = mat.sxy[e]; s[4][l] = mat.syz[e]; s[5][l] = mat.szx[e];
+    ell[l] = std::cbrt(V[l]);
+    c[l] = std::sqrt(stiffness / std::max(rho[l], model_.rho0));
+  }
+  const Lanes trD = L[0] + L[4] + L[8];
+  // Bulk viscosity on the critical length (as the time step below): V^(1/3)
+  // would overdamp thin plate-like elements of a graded mesh into instability
+  // (10 um fine zone in an 18.7 mm block: unstable within 100 steps).
+  const Lanes lc = V / largest_face_area(ex, ey, ez);
+  const Lanes q = trD < 0 ? rho * lc * (q1 * lc * trD * trD - q2 * c * trD) : Lanes{};
+  const Lanes pq = pressure + q;
+  const Lanes sxx = s[0] - pq, syy = s[1] - pq, szz = s[2] - pq;
+  const Lanes sxy = s[3], syz = s[4], szx = s[5];
+  // Corner forces, accumulated on the stack and stored once.
+  Lanes fx[8], fy[8], fz[8];
+  for (int a = 0; a < 8; ++a) {  // f_a = -sigma dV/dx_a
+    fx[a] = -(sxx * gx[a] + sxy * gy[a] + szx * gz[a]);
+    fy[a] = -(sxy * gx[a] + syy * gy[a] + syz * gz[a]);
+    fz[a] = -(szx * gx[a] + syz * gy[a] + szz * gz[a]);
+  }
+  // Viscous hourglass control: the hourglass modes of the velocity,
+  // orthogonal to the linear field (gamma = Gamma - (Gamma . x) b), resisted
+  // with a force proportional to rho c V^(2/3).
+  const Lanes coef = 0.25 * hg * rho * c * ell * ell;
+  Lanes power{};
+#pragma GCC unroll 4
+  for (int m = 0; m < 4; ++m) {
+    const double* G = kHourglassBase[m];
+    Lanes hx{}, hy{}, hz{};
+    for (int a = 0; a < 8; ++a) { hx += G[a] * ex[a]; hy += G[a] * ey[a]; hz += G[a] * ez[a]; }
+    Lanes gam[8], qx{}, qy{}, qz{};
+    for (int a = 0; a < 8; ++a) {
+      gam[a] = G[a] - (hx * gx[a] + hy * gy[a] + hz * gz[a]) * inv_v;
+      qx += gam[a] * ux[a]; qy += gam[a] * uy[a]; qz += gam[a] * uz[a];
+    }
+    for (int a = 0; a < 8; ++a) {
+      fx[a] -= coef * gam[a] * qx;
+      fy[a] -= coef * gam[a] * qy;
+      fz[a] -= coef * gam[a] * qz;
+    }
+    power += coef * (qx * qx + qy * qy + qz * qz);
+  }
+  // Element step: the critical length over the speed, with the bulk viscosity's share.
+  const Lanes Q = trD < 0 ? q1 * lc * -trD + q2 * c : Lanes{};
+  const Lanes root = Q * Q + c * c;
+  // Results of the active lanes out.
+  for (int l = 0; l < N; ++l) {
+    if (!active[l]) continue;
+    const std::size_t e = el[l];
+    double* f = &corner_force_[24 * e];
+    for (int a = 0; a < 8; ++a) { f[3 * a] = fx[a][l]; f[3 * a + 1] = fy[a][l]; f[3 * a + 2] = fz[a][l]; }
+    hg_power_[e] = power[l];
+    q_power_[e] = -q[l] * V[l] * trD[l];
+    if (lc[l] < opt_.min_length_ratio * length0_[e]) {
+#pragma omp critical(fe_bad_element)
+      if (flags.crushed < 0 || static_cast<long>(e) < flags.crushed) {
+        flags.crushed = static_cast<long>(e);
+        flags.crushed_ratio = lc[l] / length0_[e];
+      }
+    }
+    best_dt = std::min(best_dt, lc[l] / (Q[l] + std::sqrt(root[l])));
+  }
+}
+
+// The same block four elements wide, compiled for AVX2 (no FMA, so the same
+// roundings as the two-lane SSE2 block: the same bits); chosen at run time
+// where the processor has it.
+__attribute__((target("avx2"), flatten)) void FeBody::update_element_block_avx2(std::size_t blk, double dt,
+                                                                                 double& best_dt, int& erode_count,
+                                                                                 ElementFlags& flags) {
+  update_element_block<4>(blk, dt, best_dt, erode_count, flags);
+}
+
+bool FeBody::compute_forces(double dt, double time) {
+  const std::size_t E = elements(), n = nodes();
+  const std::int32_t* conn = mesh_.conn.data();
+  static const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
+  const int lanes = opt_.element_lanes == 2 || !cpu_has_avx2 ? 2 : 4;
+  double best_dt = 1e300;
+  int erode_count = 0;
+  ElementFlags flags;
+  const std::size_t blocks = (E + lanes - 1) / lanes;
+#pragma omp parallel for schedule(static) reduction(min : best_dt) reduction(+ : erode_count)
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
+    if (lanes == 4)
+      update_element_block_avx2(blk, dt, best_dt, erode_count, flags);
+    else
+      update_element_block<2>(blk, dt, best_dt, erode_count, flags);
+  }
+  const long bad = flags.bad, crushed = flags.crushed;
+  const double bad_ratio = flags.bad_ratio, crushed_ratio = flags.crushed_ratio;
   if (bad >= 0) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "element %ld %s (V/V0 = %.3g) at t = %.4g s", bad,

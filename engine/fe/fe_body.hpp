@@ -23,6 +23,7 @@ struct FeOptions {
   double min_volume_ratio = 0.02;  // V / V0 below this: collapsing element (unstable)
   double min_length_ratio = 0.05;  // critical length / its initial value below this: crushed element (unstable)
   bool dampers = true;             // viscous dampers on the mesh's boundary faces
+  int element_lanes = 0;           // elements per block of the element loop: 0 = widest the CPU runs (4 with AVX2), 2 = portable SSE2
 };
 
 constexpr std::uint8_t kNodeFixX = 1, kNodeFixY = 2, kNodeFixZ = 4;
@@ -86,6 +87,13 @@ class FeBody {
   std::vector<std::int32_t> node_start_, node_corner_;  // node -> (element * 8 + corner)
   std::vector<double> hg_power_, q_power_;      // per element, this step
   std::vector<double> length0_;                 // per element: initial critical length V / A_max
+  struct ElementFlags {  // distortion found by the element loop (shared by its threads)
+    long bad = -1, crushed = -1;
+    double bad_ratio = 0, crushed_ratio = 0;
+  };
+  template <int N>
+  void update_element_block(std::size_t blk, double dt, double& best_dt, int& erode_count, ElementFlags& flags);
+  void update_element_block_avx2(std::size_t blk, double dt, double& best_dt, int& erode_count, ElementFlags& flags);
   // The node's force of this step: internal + damper + external + contact.
   void net_force(std::size_t a, double F[3]) const {
     F[0] = fint_x_[a] + fdamp_[3 * a] + fext_x[a] + fcon_x[a];

@@ -279,3 +279,45 @@ TEST_CASE("Dampers on every face of a uniform block only take energy out, also a
   CHECK(left < 0.2 * e0);           // most of it gone through the faces
   CHECK(left + w.boundary + w.hourglass + w.viscous == Approx(e0).epsilon(0.02));  // and booked
 }
+
+TEST_CASE("The four-lane AVX2 element loop gives the same bits as the portable two-lane loop", "[fe]") {
+  // Lanes do per element exactly the scalar operations (no FMA in either), so
+  // the wider loop is a speed-up only. 7 x 7 x 7 = 343 elements: the last
+  // block of four has one element. A plastic shear (largest strain 0.12).
+  if (!__builtin_cpu_supports("avx2")) WARN("no AVX2 on this processor: both runs take the portable loop");
+  const MaterialModel model =
+      MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json"));
+  GradedBlockSpec s;
+  const double e = 10e-6;
+  s.half_width = s.fine_half_width = 3.5 * e;
+  s.depth = s.fine_depth = 7 * e;
+  s.fine_size = e;
+  s.growth = 1.0;
+  s.half_model = false;
+  auto simulate = [&](int lanes) {
+    FeOptions o;
+    o.element_lanes = lanes;
+    o.dampers = false;  // free faces: the shear stays in the block
+    FeBody b(model, o, build_graded_block(s));
+    REQUIRE(b.elements() == 343);
+    for (std::size_t a = 0; a < b.nodes(); ++a) {
+      b.vx[a] = 250 * std::sin(M_PI * b.z[a] / (7 * e));
+      b.vz[a] = -150 * std::sin(M_PI * b.x[a] / (7 * e));
+    }
+    run(b, 600 * b.stable_dt(), [](double) {}, [](double) {});
+    return b;
+  };
+  const FeBody two = simulate(2), wide = simulate(0);
+  double peak_strain = 0;
+  for (double p : two.mat.plastic_strain) peak_strain = std::max(peak_strain, p);
+  INFO("largest plastic strain " << peak_strain);
+  CHECK(peak_strain > 0.05);  // the shear did yield the block
+  CHECK(two.x == wide.x);
+  CHECK(two.vx == wide.vx);
+  CHECK(two.vz == wide.vz);
+  CHECK(two.mat.plastic_strain == wide.mat.plastic_strain);
+  CHECK(two.mat.damage == wide.mat.damage);
+  CHECK(two.mat.sxy == wide.mat.sxy);
+  CHECK(two.energy().hourglass == wide.energy().hourglass);
+  CHECK(two.stable_dt() == wide.stable_dt());
+}
