@@ -21,12 +21,14 @@ inline double jc_rate_factor(double coefficient, double strain_rate, double refe
 }
 
 // sigma_y [Pa] = (A + B eps_p^n)(1 + C ln eps_dot*)(1 - T*^m)
+// n, m > 0 (the material reader's rule), so 0^n = 0^m = 0 without calling
+// pow: virgin material at room temperature (most points of a target) skips both.
 inline double jc_flow_stress(const JohnsonCookStrength& jc, const ThermalData& th,
                              double plastic_strain, double strain_rate, double temperature_k) {
-  const double hardening = jc.A_pa + jc.B_pa * std::pow(std::max(plastic_strain, 0.0), jc.n);
+  const double hardening = jc.A_pa + (plastic_strain > 0.0 ? jc.B_pa * std::pow(plastic_strain, jc.n) : 0.0);
   const double rate = jc_rate_factor(jc.C, strain_rate, jc.reference_strain_rate_s);
   const double ts = homologous_temperature(th, temperature_k);
-  const double thermal = ts >= 1.0 ? 0.0 : 1.0 - std::pow(ts, jc.m);
+  const double thermal = ts >= 1.0 ? 0.0 : ts > 0.0 ? 1.0 - std::pow(ts, jc.m) : 1.0;
   return hardening * rate * thermal;
 }
 
