@@ -89,6 +89,7 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
       ++live_elements[mesh_.conn[8 * e + a]];
     }
     length0_.push_back(V / largest_face_area(ex, ey, ez));
+    edge_.push_back(std::cbrt(V));
     dt = std::min(dt, length0_.back() / model_.wave_speed(model_.rho0));
   }
   stable_dt_ = opt_.cfl * dt;
@@ -190,8 +191,15 @@ void FeBody::update_element_block(std::size_t blk, double dt, double& best_dt, i
     pressure[l] = mat.pressure[e];
     s[0][l] = mat.sxx[e]; s[1][l] = mat.syy[e]; s[2][l] = mat.szz[e];
     s[3][l] = mat.sxy[e]; s[4][l] = mat.syz[e]; s[5][l] = mat.szx[e];
-    ell[l] = std::cbrt(V[l]);
+    ell[l] = edge_[e];
     c[l] = std::sqrt(stiffness / std::max(rho[l], model_.rho0));
+  }
+  // V^(1/3) by two Halley steps y <- y (y^3 + 2V) / (2y^3 + V) from last
+  // step's value (cubic convergence: a volume change of 1 % in a step leaves
+  // 1e-19): a quarter of the libm call's cost, in the lanes.
+  for (int it = 0; it < 2; ++it) {
+    const Lanes y3 = ell * ell * ell;
+    ell = ell * (y3 + 2.0 * V) / (2.0 * y3 + V);
   }
   const Lanes trD = L[0] + L[4] + L[8];
   // Bulk viscosity on the critical length (as the time step below): V^(1/3)
@@ -241,6 +249,7 @@ void FeBody::update_element_block(std::size_t blk, double dt, double& best_dt, i
     double* f = &corner_force_[24 * e];
     for (int a = 0; a < 8; ++a) { f[3 * a] = fx[a][l]; f[3 * a + 1] = fy[a][l]; f[3 * a + 2] = fz[a][l]; }
     hg_power_[e] = power[l];
+    edge_[e] = ell[l];
     q_power_[e] = -q[l] * V[l] * trD[l];
     if (lc[l] < opt_.min_length_ratio * length0_[e]) {
 #pragma omp critical(fe_bad_element)

@@ -87,6 +87,7 @@ class FeBody {
   std::vector<std::int32_t> node_start_, node_corner_;  // node -> (element * 8 + corner)
   std::vector<double> hg_power_, q_power_;      // per element, this step
   std::vector<double> length0_;                 // per element: initial critical length V / A_max
+  std::vector<double> edge_;                    // per element: V^(1/3) of the last step (start of its root iteration)
   struct ElementFlags {  // distortion found by the element loop (shared by its threads)
     long bad = -1, crushed = -1;
     double bad_ratio = 0, crushed_ratio = 0;
