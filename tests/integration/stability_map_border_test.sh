@@ -5,7 +5,9 @@
 # finished past one of those limits), from studies/stability-map-ti64.json as
 # run on 606bc31 (docs/speed-accuracy.md); the sph border at 40 um moved from
 # above 300 to 250-300 m/s when the target began to settle between impacts
-# (3ac25fb). A change that moves a border fails.
+# (3ac25fb). A change that moves a border fails. It also keeps where methods
+# fail (issue 5): at 200 m/s on the same 40 um mesh and step the fe tier has
+# lost its answer to hourglass modes while the sph-fe tier completes.
 #   stability_map_border_test.sh EROSION_BIN SOURCE_DIR
 set -uo pipefail
 bin="$1"; src="$2"
@@ -22,6 +24,7 @@ from pathlib import Path
 # (spec, speed m/s) -> expected side of the border
 expected = {
     ("border-fe-40um-cfl0.6", 105): "ok", ("border-fe-40um-cfl0.6", 200): "outside",
+    ("border-sph-fe-40um-cfl0.6", 200): "ok",
     ("border-sph-fe-20um-cfl0.6", 105): "ok", ("border-sph-fe-20um-cfl0.6", 300): "outside",
     ("border-sph-40um-cfl0.3", 250): "ok", ("border-sph-40um-cfl0.3", 300): "outside",
     ("border-sph-40um-cfl0.6", 300): "outside",
