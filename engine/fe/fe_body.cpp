@@ -136,7 +136,7 @@ void FeBody::update_element_block(std::size_t blk, double dt, double& best_dt, i
   const std::size_t E = elements();
   const double hg = opt_.hourglass, q1 = opt_.bulk_q1, q2 = opt_.bulk_q2, min_ratio = opt_.min_volume_ratio;
   const std::int32_t* conn = mesh_.conn.data();
-  // wave_speed(rho) = sqrt(modulus / max(rho, rho0)), in the lanes.
+  // c = wave_speed(rho) = sqrt(modulus / max(rho, rho0)), lane by lane below.
   const double stiffness = model_.wave_modulus();
   // Lanes past the last element repeat it, inactive (nothing written).
   std::size_t el[N];
