@@ -22,6 +22,9 @@ add_library(erosion_engine
   fe/fe_body.cpp
   coupling/tied_fe_body.cpp
 )
+# The AVX2 element block passes 32-byte vectors between helpers of internal
+# linkage only, so GCC's note that their ABI differs without AVX is moot.
+set_source_files_properties(fe/fe_body.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 target_include_directories(erosion_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(erosion_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX

@@ -74,7 +74,9 @@ bool single_impact(const CaseSpec& spec, ImpactResult& im, long long& steps, std
       return true;
     }
     case Tier::sph:
-      break;  // not memoryless: run_case handles it
+    case Tier::fe:
+    case Tier::sph_fe:
+      break;  // not memoryless: run_case handles them
     case Tier::ode: {
       const OdeImpactOutcome o = simulate_ode_impact(mat, spec.erodent, spec.model.ode,
                                                      spec.velocity_m_s, spec.angle_deg);

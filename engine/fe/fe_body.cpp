@@ -1,9 +1,5 @@
 #include "fe/fe_body.hpp"
 
-// The four-lane kernels pass AVX vectors between inlined templates only;
-// GCC's note that such a call would change the ABI without AVX does not apply.
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
