@@ -34,6 +34,18 @@ HexMesh column(double e, int cells, bool absorbing_bottom) {
   return build_graded_block(s);
 }
 
+// A full (not half) block of uniform elements of size e, `across` elements
+// wide in x and y and `deep` elements deep, all faces damped.
+HexMesh uniform_block(double e, int across, int deep) {
+  GradedBlockSpec s;
+  s.half_width = s.fine_half_width = 0.5 * across * e;
+  s.depth = s.fine_depth = deep * e;
+  s.fine_size = e;
+  s.growth = 1.0;
+  s.half_model = false;
+  return build_graded_block(s);
+}
+
 // Central-difference loop over an FE body; `drive(t)` prescribes what it must
 // after each kick, `observe(t)` reads the state after each step.
 template <class Drive, class Observe>
@@ -256,14 +268,8 @@ TEST_CASE("Dampers on every face of a uniform block only take energy out, also a
   // Uniform elements up to the corners of the damped faces: there an explicit
   // damper is the stiffest thing in the mesh (c dt / m = 2.4 at the element
   // step), and it rang up to 1e22 m/s before the step respected it.
-  GradedBlockSpec s;
   const double e = 10e-6;
-  s.half_width = s.fine_half_width = 3 * e;
-  s.depth = s.fine_depth = 6 * e;
-  s.fine_size = e;
-  s.growth = 1.0;
-  s.half_model = false;
-  FeBody b(elastic_ti64(), FeOptions{}, build_graded_block(s));
+  FeBody b(elastic_ti64(), FeOptions{}, uniform_block(e, 6, 6));
   for (std::size_t a = 0; a < b.nodes(); ++a) {  // a smooth shear and compression
     b.vx[a] = 0.5 * std::sin(M_PI * b.z[a] / (6 * e));
     b.vz[a] = 0.3 * std::cos(M_PI * b.x[a] / (6 * e));
@@ -287,18 +293,12 @@ TEST_CASE("The four-lane AVX2 element loop gives the same bits as the portable t
   if (!__builtin_cpu_supports("avx2")) WARN("no AVX2 on this processor: both runs take the portable loop");
   const MaterialModel model =
       MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json"));
-  GradedBlockSpec s;
   const double e = 10e-6;
-  s.half_width = s.fine_half_width = 3.5 * e;
-  s.depth = s.fine_depth = 7 * e;
-  s.fine_size = e;
-  s.growth = 1.0;
-  s.half_model = false;
   auto simulate = [&](int lanes) {
     FeOptions o;
     o.element_lanes = lanes;
     o.dampers = false;  // free faces: the shear stays in the block
-    FeBody b(model, o, build_graded_block(s));
+    FeBody b(model, o, uniform_block(e, 7, 7));
     REQUIRE(b.elements() == 343);
     for (std::size_t a = 0; a < b.nodes(); ++a) {
       b.vx[a] = 250 * std::sin(M_PI * b.z[a] / (7 * e));
