@@ -13,6 +13,7 @@ add_library(erosion_engine
   sph/particles.cpp
   sph/neighbour_list.cpp
   sph/sph_solver.cpp
+  sph/pair_sums.cpp
   sph/lattice.cpp
   scene/discrete_impacts.cpp
   scene/scene_plan.cpp
@@ -22,9 +23,9 @@ add_library(erosion_engine
   fe/fe_body.cpp
   coupling/tied_fe_body.cpp
 )
-# The AVX2 element block passes 32-byte vectors between helpers of internal
+# The AVX2 element block and SPH pair sums pass 32-byte vectors between helpers of internal
 # linkage only, so GCC's note that their ABI differs without AVX is moot.
-set_source_files_properties(fe/fe_body.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+set_source_files_properties(fe/fe_body.cpp sph/pair_sums.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 target_include_directories(erosion_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(erosion_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numeric>
 
+#include "sph/pair_sums.hpp"
 #include "sph/wendland_kernel.hpp"
 
 namespace erosion::sph {
@@ -166,29 +167,37 @@ void SphSolver::compute_velocity_gradient_particles() {
   const double support2 = 4.0 * h_ * h_;
   const std::int32_t* nb = list_.index();
   const std::size_t n = p_.n_real;
-  if (volume_.size() < p_.size()) volume_.resize(p_.size());
-  if (pair_j_.size() < list_.pairs()) {  // grows only when the list does
-    pair_j_.resize(list_.pairs());
-    pair_w_.resize(list_.pairs());
-    pair_as_.resize(list_.pairs());
+  const std::size_t pair_slots = list_.pairs() + (kPairLanes - 1) * n;  // room to pad each particle's pairs
+  if (pair_j_.size() < pair_slots) {  // grows only when the list does
+    pair_j_.resize(pair_slots);
+    pair_w_.resize(pair_slots);
+    pair_as_.resize(pair_slots);
   }
   pair_end_.resize(n);
+  const std::size_t n_all = p_.size();
+  if (grad_rec_.size() < kGradStride * n_all) grad_rec_.resize(kGradStride * n_all);
   const bool as_on = opt_.artificial_stress > 0.0;
   const double inv_wdp = 1.0 / kernel_at_spacing_;
-  const double* x = p_.x.data(); const double* y = p_.y.data(); const double* z = p_.z.data();
-  const double* vx = p_.vx.data(); const double* vy = p_.vy.data(); const double* vz = p_.vz.data();
-  const double* m = p_.mass.data(); const double* rho = p_.mat.density.data();
+  const double wr_scale = -5.0 * W.norm * W.inv_h * W.inv_h, as_scale = W.norm * inv_wdp;
+  // What a particle's neighbours read, packed in one cache line per particle
+  // (the loop below gathers ~90 of them per particle).
+  double* rec = grad_rec_.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t j = 0; j < n_all; ++j) {
+    double* r = &rec[kGradStride * j];
+    r[0] = p_.x[j]; r[1] = p_.y[j]; r[2] = p_.z[j];
+    r[3] = p_.mass[j] / p_.mat.density[j];
+    r[4] = p_.vx[j]; r[5] = p_.vy[j]; r[6] = p_.vz[j];
+    r[7] = p_.mat.failed[j] ? 0.0 : 1.0;
+  }
   std::int32_t* pj = pair_j_.data();
   double* pw = pair_w_.data();
   double* pa = pair_as_.data();
-  double* vol = volume_.data();
   const std::uint8_t* failed = p_.mat.failed.data();
-  const std::size_t n_all = p_.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t j = 0; j < n_all; ++j) vol[j] = m[j] / rho[j];
+  const GradientConstants kc{W.inv_h, wr_scale, as_scale, as_on};
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t first = list_.begin(i);
+    const std::size_t first = pair_begin(i);
     if (failed[i]) {  // eroded: no pairs, no deformation (it flies on ballistically)
       pair_end_[i] = first;
       std::fill(&p_.L[9 * i], &p_.L[9 * i] + 9, 0.0);
@@ -197,41 +206,30 @@ void SphSolver::compute_velocity_gradient_particles() {
       C[0] = C[4] = C[8] = 1.0;
       continue;
     }
-    // Keep the intact candidates inside the support (compacted), then evaluate the
-    // kernel and accumulate over them in a branch-free loop the compiler vectorises.
+    const double* ri = &rec[kGradStride * i];
+    const double xi = ri[0], yi = ri[1], zi = ri[2];
+    // Keep the intact candidates inside the support (compacted, padded to
+    // whole lanes with i itself), then sum over them four at a time.
     std::size_t out = first;
-    for (std::size_t k = first; k < list_.end(i); ++k) {
+    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
       const std::int32_t j = nb[k];
-      const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+      const double* rj = &rec[kGradStride * j];
+      const double dx = rj[0] - xi, dy = rj[1] - yi, dz = rj[2] - zi;
       const double r2 = dx * dx + dy * dy + dz * dz;
       pj[out] = j;
       pw[out] = r2;
-      out += (r2 < support2) & !failed[j];
+      out += (r2 < support2) & (rj[7] != 0.0);
     }
-    double M0 = 0, M1 = 0, M2 = 0, M3 = 0, M4 = 0, M5 = 0, M6 = 0, M7 = 0, M8 = 0;
-    double L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
-    const double xi = x[i], yi = y[i], zi = z[i], vxi = vx[i], vyi = vy[i], vzi = vz[i];
-#pragma omp simd reduction(+ : M0, M1, M2, M3, M4, M5, M6, M7, M8, L0, L1, L2, L3, L4, L5, L6, L7, L8)
-    for (std::size_t k = first; k < out; ++k) {
-      const std::int32_t j = pj[k];
-      const double r = std::sqrt(pw[k]);
-      const double q = r * W.inv_h, t = 1.0 - 0.5 * q, t3 = t * t * t;
-      const double wr = -5.0 * W.norm * t3 * W.inv_h * W.inv_h;
-      pw[k] = wr;
-      pa[k] = as_on ? [&] { const double f = W.norm * t3 * t * (2.0 * q + 1.0) * inv_wdp, f2 = f * f; return f2 * f2; }() : 0.0;
-      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-      // V_j grad_i W_ij = V_j (x_i - x_j) W'/r = (dx, dy, dz) f with f = -V_j W'/r > 0
-      const double f = -wr * vol[j];
-      const double g0 = dx * f, g1 = dy * f, g2 = dz * f;
-      M0 += dx * g0; M1 += dx * g1; M2 += dx * g2;
-      M3 += dy * g0; M4 += dy * g1; M5 += dy * g2;
-      M6 += dz * g0; M7 += dz * g1; M8 += dz * g2;
-      const double ux = vx[j] - vxi, uy = vy[j] - vyi, uz = vz[j] - vzi;
-      L0 += ux * g0; L1 += ux * g1; L2 += ux * g2;
-      L3 += uy * g0; L4 += uy * g1; L5 += uy * g2;
-      L6 += uz * g0; L7 += uz * g1; L8 += uz * g2;
+    while ((out - first) % kPairLanes) {
+      pj[out] = static_cast<std::int32_t>(i);
+      pw[out++] = support2;
     }
-    const double M[9] = {M0, M1, M2, M3, M4, M5, M6, M7, M8}, Lr[9] = {L0, L1, L2, L3, L4, L5, L6, L7, L8};
+    double sums[15];
+    gradient_pair_sums(rec, pj, pw, pa, first, out, ri, kc, sums);
+    const double Mxx = sums[0], Mxy = sums[1], Mxz = sums[2], Myy = sums[3], Myz = sums[4], Mzz = sums[5];
+    const double L0 = sums[6], L1 = sums[7], L2 = sums[8], L3 = sums[9], L4 = sums[10], L5 = sums[11],
+                 L6 = sums[12], L7 = sums[13], L8 = sums[14];
+    const double M[9] = {Mxx, Mxy, Mxz, Mxy, Myy, Myz, Mxz, Myz, Mzz}, Lr[9] = {L0, L1, L2, L3, L4, L5, L6, L7, L8};
     pair_end_[i] = out;
     double Mi[9];
     const bool resolved = invert3(M, Mi);
@@ -307,57 +305,46 @@ void SphSolver::update_material_particles() {
 void SphSolver::compute_forces_particles() {
   const std::size_t n = p_.n_real;
   const double alpha = opt_.av_alpha, beta = opt_.av_beta, eta2 = 0.01 * h_ * h_, h = h_;
-  const double* x = p_.x.data(); const double* y = p_.y.data(); const double* z = p_.z.data();
-  const double* vx = p_.vx.data(); const double* vy = p_.vy.data(); const double* vz = p_.vz.data();
-  const double* m = p_.mass.data(); const double* rho = p_.mat.density.data(); const double* c = p_.sound_speed.data();
-  const double* Pm = p_.P.data(); const double* Rm = p_.R.data();
-  // Volumes at the updated densities, the same for both members of a pair
-  // (so that every pair force is exactly antisymmetric).
-  double* volw = volume_.data();
   const std::size_t n_all = p_.size();
+  if (force_rec_.size() < kForceStride * n_all) force_rec_.resize(kForceStride * n_all);
+  // What a particle's neighbours read, packed per particle: volume at the
+  // updated density (the same for both members of a pair), sigma C, R.
+  double* rec = force_rec_.data();
 #pragma omp parallel for schedule(static)
-  for (std::size_t j = 0; j < n_all; ++j) volw[j] = m[j] / rho[j];
-  const double* vol = volume_.data();
+  for (std::size_t j = 0; j < n_all; ++j) {
+    double* r = &rec[kForceStride * j];
+    r[0] = p_.x[j]; r[1] = p_.y[j]; r[2] = p_.z[j];
+    r[3] = p_.mass[j] / p_.mat.density[j];
+    r[4] = p_.vx[j]; r[5] = p_.vy[j]; r[6] = p_.vz[j];
+    r[7] = p_.mass[j]; r[8] = p_.sound_speed[j]; r[9] = p_.mat.density[j];
+    for (int c = 0; c < 9; ++c) r[10 + c] = p_.P[9 * j + c];
+    for (int c = 0; c < 6; ++c) r[19 + c] = p_.R[6 * j + c];
+  }
   const std::int32_t* pj = pair_j_.data();
   const double* pw = pair_w_.data();
   const double* pa = pair_as_.data();
+  const ForceConstants fc{alpha, beta, eta2, h};
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const double* Pi = &Pm[9 * i];
-    const double* Ri = &Rm[6 * i];
-    const double Vi = vol[i], mi = m[i], ci = c[i], rhoi = rho[i];
-    const double xi = x[i], yi = y[i], zi = z[i], vxi = vx[i], vyi = vy[i], vzi = vz[i];
-    const double P0 = Pi[0], P1 = Pi[1], P2 = Pi[2], P3 = Pi[3], P4 = Pi[4], P5 = Pi[5], P6 = Pi[6], P7 = Pi[7],
-                 P8 = Pi[8];
-    const double R0 = Ri[0], R1 = Ri[1], R2 = Ri[2], R3 = Ri[3], R4 = Ri[4], R5 = Ri[5];
-    double fs0 = 0, fs1 = 0, fs2 = 0, fv0 = 0, fv1 = 0, fv2 = 0, fa0 = 0, fa1 = 0, fa2 = 0;
-#pragma omp simd reduction(+ : fs0, fs1, fs2, fv0, fv1, fv2, fa0, fa1, fa2)
-    for (std::size_t k = list_.begin(i); k < pair_end_[i]; ++k) {
-      const std::int32_t j = pj[k];
-      const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];  // x_ij
-      const double wr = pw[k];
-      const double g0 = dx * wr, g1 = dy * wr, g2 = dz * wr;  // grad_i W_ij
-      const double* Pj = &Pm[9 * j];
-      const double VV = Vi * vol[j];
-      fs0 += VV * ((P0 + Pj[0]) * g0 + (P1 + Pj[1]) * g1 + (P2 + Pj[2]) * g2);
-      fs1 += VV * ((P3 + Pj[3]) * g0 + (P4 + Pj[4]) * g1 + (P5 + Pj[5]) * g2);
-      fs2 += VV * ((P6 + Pj[6]) * g0 + (P7 + Pj[7]) * g1 + (P8 + Pj[8]) * g2);
-      // Monaghan (1992) viscosity, only for approaching pairs (mu < 0).
-      const double vdx = (vxi - vx[j]) * dx + (vyi - vy[j]) * dy + (vzi - vz[j]) * dz;
-      const double mu = h * std::min(vdx, 0.0) / (dx * dx + dy * dy + dz * dz + eta2);
-      const double sv = -mi * m[j] * (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
-      fv0 += sv * g0; fv1 += sv * g1; fv2 += sv * g2;
-      // Gray et al. (2001) artificial stress (pa = 0 when it is off).
-      const double* Rj = &Rm[6 * j];
-      const double fn = pa[k] * mi * m[j];
-      const double r00 = R0 + Rj[0], r11 = R1 + Rj[1], r22 = R2 + Rj[2];
-      const double r01 = R3 + Rj[3], r12 = R4 + Rj[4], r20 = R5 + Rj[5];
-      fa0 += fn * (r00 * g0 + r01 * g1 + r20 * g2);
-      fa1 += fn * (r01 * g0 + r11 * g1 + r12 * g2);
-      fa2 += fn * (r20 * g0 + r12 * g1 + r22 * g2);
-    }
-    const double fs[3] = {fs0, fs1, fs2}, fv[3] = {fv0, fv1, fv2}, fa[3] = {fa0, fa1, fa2};
-    const double inv_m = 1.0 / m[i];
+    const double* ri = &rec[kForceStride * i];
+    const double Vi = ri[3], mi = ri[7];
+    // sum_j V_i V_j (P_i + P_j) g_ij = V_i (P_i sum_j V_j g_ij + sum_j V_j P_j g_ij), and so for
+    // the artificial stress: particle i's own tensors leave the neighbour loop.
+    double sums[15];
+    force_pair_sums(rec, pj, pw, pa, pair_begin(i), pair_end_[i], ri, fc, sums);
+    const double sg0 = sums[0], sg1 = sums[1], sg2 = sums[2], fs0 = sums[3], fs1 = sums[4], fs2 = sums[5];
+    const double ag0 = sums[6], ag1 = sums[7], ag2 = sums[8], fa0 = sums[9], fa1 = sums[10], fa2 = sums[11];
+    const double fv0 = sums[12], fv1 = sums[13], fv2 = sums[14];
+    const double* Pi = ri + 10;
+    const double* Ri = ri + 19;
+    const double fs[3] = {Vi * (Pi[0] * sg0 + Pi[1] * sg1 + Pi[2] * sg2 + fs0),
+                          Vi * (Pi[3] * sg0 + Pi[4] * sg1 + Pi[5] * sg2 + fs1),
+                          Vi * (Pi[6] * sg0 + Pi[7] * sg1 + Pi[8] * sg2 + fs2)};
+    const double fv[3] = {mi * fv0, mi * fv1, mi * fv2};
+    const double fa[3] = {mi * (Ri[0] * ag0 + Ri[3] * ag1 + Ri[5] * ag2 + fa0),
+                          mi * (Ri[3] * ag0 + Ri[1] * ag1 + Ri[4] * ag2 + fa1),
+                          mi * (Ri[5] * ag0 + Ri[4] * ag1 + Ri[2] * ag2 + fa2)};
+    const double inv_m = 1.0 / mi;
     p_.ax[i] = (fs[0] + fv[0] + fa[0]) * inv_m;
     p_.ay[i] = (fs[1] + fv[1] + fa[1]) * inv_m;
     p_.az[i] = (fs[2] + fv[2] + fa[2]) * inv_m;

@@ -21,6 +21,7 @@
 #include "sph/attached_body.hpp"
 #include "sph/energy_ledger.hpp"
 #include "sph/neighbour_list.hpp"
+#include "sph/pair_sums.hpp"
 #include "sph/particles.hpp"
 #include "sph/rigid_sphere.hpp"
 
@@ -125,8 +126,11 @@ class SphSolver {
   std::vector<std::int32_t> pair_j_;
   std::vector<double> pair_w_;                  // W'(r)/r
   std::vector<double> pair_as_;                 // (W(r)/W(spacing))^n for the artificial stress
-  std::vector<std::size_t> pair_end_;
-  std::vector<double> volume_;                  // m / rho of real particles and ghosts
+  std::vector<std::size_t> pair_end_;           // padded to whole lanes (sph/pair_sums.hpp)
+  std::size_t pair_begin(std::size_t i) const { return list_.begin(i) + (kPairLanes - 1) * i; }
+  // Per particle (real and ghosts), what its neighbours read in the two pair
+  // passes, packed: x y z V vx vy vz intact | x y z V vx vy vz m c rho P[9] R[6].
+  std::vector<double> grad_rec_, force_rec_;
   double max_sphere_speed_ = 0;
   double settling_rate_ = 0;                    // [1/s]
   std::vector<std::uint8_t> damped_;            // per real particle, while settling

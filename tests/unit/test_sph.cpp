@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "io/material_json.hpp"
@@ -383,4 +384,45 @@ TEST_CASE("Settling damps the target to rest and books exactly the kinetic energ
   CHECK(std::fabs(s.energy().balance_error() - before) < 3e-4);  // measured 8e-5; unbooked: 2.3e-3
   CHECK(s.energy().settling > 0.5 * ke0);
   CHECK(s.energy().kinetic_target < 0.05 * ke0);
+}
+
+TEST_CASE("The AVX2 pair sums give the same bits as the portable ones", "[sph]") {
+  // Both sum the same four lanes in the same order with the same roundings
+  // (no FMA in either), so AVX2 is a speed-up only. A plastic half-model
+  // impact: ghosts, artificial stress in the tensile rim, padded pair ranges.
+  if (!__builtin_cpu_supports("avx2")) WARN("no AVX2 on this processor: both runs take the portable path");
+  const MaterialModel m = MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json"));
+  auto simulate = [&](bool portable) {
+    set_portable_pair_sums(portable);
+    SphOptions o;
+    o.spacing = 1e-5;
+    o.symmetry_y = true;
+    auto s = std::make_unique<SphSolver>(m, o);
+    fill_box(s->particles(), m, o.spacing, {-1.2e-4, 1.2e-4, 0, 1.2e-4, -1e-4, 0});
+    RigidSphere b;
+    b.radius = 5e-5;
+    b.mass = 7890 * 4.0 / 3.0 * M_PI * std::pow(5e-5, 3);
+    b.z = b.radius + 1e-6;
+    b.vz = -200;
+    b.vx = 60;
+    s->add_sphere(b);
+    s->initialize();
+    for (int k = 0; k < 500; ++k) REQUIRE(s->step().ok);
+    set_portable_pair_sums(false);
+    return s;
+  };
+  const auto portable = simulate(true), wide = simulate(false);
+  const Particles &a = portable->particles(), &b = wide->particles();
+  double peak_strain = 0;
+  for (std::size_t i = 0; i < a.n_real; ++i) peak_strain = std::max(peak_strain, a.mat.plastic_strain[i]);
+  INFO("largest plastic strain " << peak_strain);
+  CHECK(peak_strain > 0.05);  // the impact did yield the target
+  CHECK(a.x == b.x);
+  CHECK(a.vz == b.vz);
+  CHECK(a.mat.plastic_strain == b.mat.plastic_strain);
+  CHECK(a.mat.damage == b.mat.damage);
+  CHECK(a.mat.sxy == b.mat.sxy);
+  CHECK(portable->energy().total() == wide->energy().total());
+  CHECK(portable->dt() == wide->dt());
+  CHECK(portable->spheres()[0].z == wide->spheres()[0].z);
 }

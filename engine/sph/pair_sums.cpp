@@ -1,0 +1,148 @@
+#include "sph/pair_sums.hpp"
+
+#include <cmath>
+#include <cstring>
+
+namespace erosion::sph {
+
+namespace {
+
+typedef double V4 __attribute__((vector_size(32)));
+
+inline V4 load4(const double* a) {
+  V4 v;
+  std::memcpy(&v, a, sizeof v);
+  return v;
+}
+inline void store4(double* a, V4 v) { std::memcpy(a, &v, sizeof v); }
+inline V4 splat(double a) { return V4{a, a, a, a}; }
+inline V4 sqrt4(V4 a) { return V4{std::sqrt(a[0]), std::sqrt(a[1]), std::sqrt(a[2]), std::sqrt(a[3])}; }
+inline V4 min4(V4 a, V4 b) { return b < a ? b : a; }  // as std::min(a, b)
+// Lanes summed in one fixed order, the same on every path.
+inline double sum4(V4 a) { return (a[0] + a[1]) + (a[2] + a[3]); }
+
+// Field c of the four records of pairs k..k+3.
+struct Gather4 {
+  const double* r[4];
+  Gather4(const double* rec, std::size_t stride, const std::int32_t* pj) {
+    for (int l = 0; l < 4; ++l) r[l] = rec + stride * static_cast<std::size_t>(pj[l]);
+  }
+  V4 operator()(int c) const { return V4{r[0][c], r[1][c], r[2][c], r[3][c]}; }
+};
+
+inline void gradient_impl(const double* rec, const std::int32_t* pj, double* pw, double* pa, std::size_t first,
+                          std::size_t last, const double* ri, const GradientConstants& c, double sums[15]) {
+  const V4 xi = splat(ri[0]), yi = splat(ri[1]), zi = splat(ri[2]);
+  const V4 vxi = splat(ri[4]), vyi = splat(ri[5]), vzi = splat(ri[6]);
+  const V4 zero = splat(0.0);
+  V4 Mxx = zero, Mxy = zero, Mxz = zero, Myy = zero, Myz = zero, Mzz = zero;
+  V4 L0 = zero, L1 = zero, L2 = zero, L3 = zero, L4 = zero, L5 = zero, L6 = zero, L7 = zero, L8 = zero;
+  for (std::size_t k = first; k < last; k += 4) {
+    const Gather4 g(rec, kGradStride, pj + k);
+    const V4 r = sqrt4(load4(pw + k));
+    const V4 q = r * c.inv_h, t = 1.0 - 0.5 * q, t3 = t * t * t;
+    const V4 wr = c.wr_scale * t3;
+    store4(pw + k, wr);
+    if (c.artificial_stress) {
+      const V4 f = c.as_scale * t3 * t * (2.0 * q + 1.0), f2 = f * f;
+      store4(pa + k, f2 * f2);
+    } else {
+      store4(pa + k, zero);
+    }
+    const V4 dx = g(0) - xi, dy = g(1) - yi, dz = g(2) - zi;
+    // V_j grad_i W_ij = V_j (x_i - x_j) W'/r = (dx, dy, dz) f with f = -V_j W'/r > 0
+    const V4 f = -wr * g(3);
+    const V4 g0 = dx * f, g1 = dy * f, g2 = dz * f;
+    Mxx += dx * g0; Mxy += dx * g1; Mxz += dx * g2;
+    Myy += dy * g1; Myz += dy * g2; Mzz += dz * g2;
+    const V4 ux = g(4) - vxi, uy = g(5) - vyi, uz = g(6) - vzi;
+    L0 += ux * g0; L1 += ux * g1; L2 += ux * g2;
+    L3 += uy * g0; L4 += uy * g1; L5 += uy * g2;
+    L6 += uz * g0; L7 += uz * g1; L8 += uz * g2;
+  }
+  const V4 all[15] = {Mxx, Mxy, Mxz, Myy, Myz, Mzz, L0, L1, L2, L3, L4, L5, L6, L7, L8};
+  for (int s = 0; s < 15; ++s) sums[s] = sum4(all[s]);
+}
+
+inline void force_impl(const double* rec, const std::int32_t* pj, const double* pw, const double* pa,
+                       std::size_t first, std::size_t last, const double* ri, const ForceConstants& c,
+                       double sums[15]) {
+  const V4 xi = splat(ri[0]), yi = splat(ri[1]), zi = splat(ri[2]);
+  const V4 vxi = splat(ri[4]), vyi = splat(ri[5]), vzi = splat(ri[6]);
+  const V4 ci = splat(ri[8]), rhoi = splat(ri[9]);
+  const V4 zero = splat(0.0);
+  V4 sg0 = zero, sg1 = zero, sg2 = zero, fs0 = zero, fs1 = zero, fs2 = zero;
+  V4 ag0 = zero, ag1 = zero, ag2 = zero, fa0 = zero, fa1 = zero, fa2 = zero;
+  V4 fv0 = zero, fv1 = zero, fv2 = zero;
+  for (std::size_t k = first; k < last; k += 4) {
+    const Gather4 g(rec, kForceStride, pj + k);
+    const V4 dx = xi - g(0), dy = yi - g(1), dz = zi - g(2);  // x_ij
+    const V4 wr = load4(pw + k);
+    const V4 g0 = dx * wr, g1 = dy * wr, g2 = dz * wr;  // grad_i W_ij
+    const V4 Vj = g(3);
+    sg0 += Vj * g0; sg1 += Vj * g1; sg2 += Vj * g2;
+    fs0 += Vj * (g(10) * g0 + g(11) * g1 + g(12) * g2);
+    fs1 += Vj * (g(13) * g0 + g(14) * g1 + g(15) * g2);
+    fs2 += Vj * (g(16) * g0 + g(17) * g1 + g(18) * g2);
+    // Monaghan (1992) viscosity, only for approaching pairs (mu < 0):
+    // -m_j (beta mu^2 - alpha cbar mu) / rhobar with mu = h vmin / D, one division.
+    const V4 vdx = (vxi - g(4)) * dx + (vyi - g(5)) * dy + (vzi - g(6)) * dz;
+    const V4 hv = c.h * min4(vdx, zero), D = dx * dx + dy * dy + dz * dz + c.eta2;
+    const V4 mj = g(7);
+    const V4 sv = -mj * hv * (c.beta * hv - c.alpha * 0.5 * (ci + g(8)) * D) / (D * D * 0.5 * (rhoi + g(9)));
+    fv0 += sv * g0; fv1 += sv * g1; fv2 += sv * g2;
+    // Gray et al. (2001) artificial stress (pa = 0 when it is off); R = xx yy zz xy yz zx.
+    const V4 fn = load4(pa + k) * mj;
+    ag0 += fn * g0; ag1 += fn * g1; ag2 += fn * g2;
+    const V4 Rxx = g(19), Ryy = g(20), Rzz = g(21), Rxy = g(22), Ryz = g(23), Rzx = g(24);
+    fa0 += fn * (Rxx * g0 + Rxy * g1 + Rzx * g2);
+    fa1 += fn * (Rxy * g0 + Ryy * g1 + Ryz * g2);
+    fa2 += fn * (Rzx * g0 + Ryz * g1 + Rzz * g2);
+  }
+  const V4 all[15] = {sg0, sg1, sg2, fs0, fs1, fs2, ag0, ag1, ag2, fa0, fa1, fa2, fv0, fv1, fv2};
+  for (int s = 0; s < 15; ++s) sums[s] = sum4(all[s]);
+}
+
+__attribute__((target("avx2"), flatten)) void gradient_avx2(const double* rec, const std::int32_t* pj, double* pw,
+                                                            double* pa, std::size_t first, std::size_t last,
+                                                            const double* ri, const GradientConstants& c,
+                                                            double sums[15]) {
+  gradient_impl(rec, pj, pw, pa, first, last, ri, c, sums);
+}
+
+__attribute__((target("avx2"), flatten)) void force_avx2(const double* rec, const std::int32_t* pj,
+                                                         const double* pw, const double* pa, std::size_t first,
+                                                         std::size_t last, const double* ri,
+                                                         const ForceConstants& c, double sums[15]) {
+  force_impl(rec, pj, pw, pa, first, last, ri, c, sums);
+}
+
+bool portable_only = false;
+
+bool use_avx2() {
+  static const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
+  return cpu_has_avx2 && !portable_only;
+}
+
+}  // namespace
+
+void set_portable_pair_sums(bool on) { portable_only = on; }
+
+void gradient_pair_sums(const double* rec, const std::int32_t* pj, double* pw, double* pa, std::size_t first,
+                        std::size_t last, const double* rec_i, const GradientConstants& c, double sums[15]) {
+  if (use_avx2())
+    gradient_avx2(rec, pj, pw, pa, first, last, rec_i, c, sums);
+  else
+    gradient_impl(rec, pj, pw, pa, first, last, rec_i, c, sums);
+}
+
+void force_pair_sums(const double* rec, const std::int32_t* pj, const double* pw, const double* pa,
+                     std::size_t first, std::size_t last, const double* rec_i, const ForceConstants& c,
+                     double sums[15]) {
+  if (use_avx2())
+    force_avx2(rec, pj, pw, pa, first, last, rec_i, c, sums);
+  else
+    force_impl(rec, pj, pw, pa, first, last, rec_i, c, sums);
+}
+
+}  // namespace erosion::sph
