@@ -1,7 +1,8 @@
 // SPH particle-steps per second for a block of Ti-6Al-4V: the full update
 // (corrected velocity gradient, JC + damage + Mie-Grueneisen, artificial
 // viscosity and stress, ~57 neighbours). Not a test.
-//   build/bench/bench_sph [edge_particles...]   (default 22 46 100: ~1e4, 1e5, 1e6)
+//   build/bench/bench_sph [--lattice-order] [edge_particles...]   (default 22 46 100: ~1e4, 1e5, 1e6)
+// --lattice-order keeps the particles in their creation order (no reorder by cell).
 #include <omp.h>
 
 #include <algorithm>
@@ -21,12 +22,15 @@ using namespace erosion::sph;
 
 namespace {
 
+bool resort = true;
+
 double run(int edge, int threads, int steps) {
   omp_set_num_threads(threads);
   const MaterialData mat = load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json");
   const MaterialModel model = MaterialModel::from(mat);
   SphOptions o;
   o.spacing = 5e-6;
+  o.resort_by_cell = resort;
   SphSolver s(model, o);
   const double L = edge * o.spacing;
   fill_box(s.particles(), model, o.spacing, {0, L, 0, L, -L, 0});
@@ -48,7 +52,10 @@ double run(int edge, int threads, int steps) {
 
 int main(int argc, char** argv) {
   std::vector<int> edges;
-  for (int a = 1; a < argc; ++a) edges.push_back(std::atoi(argv[a]));
+  for (int a = 1; a < argc; ++a) {
+    if (std::string(argv[a]) == "--lattice-order") resort = false;
+    else edges.push_back(std::atoi(argv[a]));
+  }
   if (edges.empty()) edges = {22, 46, 100};
   std::printf("%10s %8s %22s %22s\n", "particles", "threads", "M particle-steps/s", "per thread");
   for (int e : edges)

@@ -43,6 +43,9 @@ class TiedFeBody : public sph::AttachedBody {
   double kinetic_energy() const override { return fe_.kinetic_energy(); }
   void scale_velocities(double factor) override;
   double out_of_balance_energy(double tau) const override { return fe_.out_of_balance_energy(tau); }
+  void renumber_particles(const std::int32_t* new_index) override {
+    for (auto& i : tied_) i = new_index[i];
+  }
 
  private:
   fe::FeBody& fe_;

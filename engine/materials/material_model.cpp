@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/permute.hpp"
 #include "materials/gruneisen_eos.hpp"
 #include "materials/johnson_cook.hpp"
 
@@ -41,6 +42,14 @@ void MaterialPoints::resize(std::size_t n, const MaterialModel& model) {
   temperature.resize(n, model.thermal.room_temperature_k);
   density.resize(n, model.rho0);
   failed.resize(n, 0);
+}
+
+void MaterialPoints::permute(const std::int32_t* order, std::size_t n, std::vector<double>& scratch,
+                             std::vector<std::uint8_t>& scratch8) {
+  for (auto* v : {&sxx, &syy, &szz, &sxy, &syz, &szx, &pressure, &plastic_strain, &plastic_strain_rate, &damage,
+                  &energy, &temperature, &density})
+    permute_records(*v, order, n, 1, scratch);
+  permute_records(failed, order, n, 1, scratch8);
 }
 
 double MaterialPoints::von_mises(std::size_t i) const {

@@ -27,6 +27,9 @@ struct MaterialPoints {
   // Grows or shrinks to n points keeping the first ones (new points at rest).
   void resize(std::size_t n, const MaterialModel& model);
   double von_mises(std::size_t i) const;
+  // Point k takes the state of point order[k], for k < n (see core/permute.hpp).
+  void permute(const std::int32_t* order, std::size_t n, std::vector<double>& scratch,
+               std::vector<std::uint8_t>& scratch8);
 };
 
 }  // namespace erosion

@@ -47,6 +47,8 @@ class AttachedBody {
   // (F tau)^2 / 2m over its free degrees of freedom, with the forces of the
   // last step (its driven particles' included): see FeBody.
   virtual double out_of_balance_energy(double tau) const = 0;
+  // The solver reordered its particles: old particle i is now new_index[i].
+  virtual void renumber_particles(const std::int32_t* new_index) = 0;
 };
 
 }  // namespace erosion::sph

@@ -5,6 +5,78 @@
 
 namespace erosion::sph {
 
+void NeighbourList::bin(const double* x, const double* y, const double* z, std::size_t n, double radius) {
+  lo_[0] = hi_[0] = x[0];
+  lo_[1] = hi_[1] = y[0];
+  lo_[2] = hi_[2] = z[0];
+  for (std::size_t i = 1; i < n; ++i) {
+    lo_[0] = std::min(lo_[0], x[i]); hi_[0] = std::max(hi_[0], x[i]);
+    lo_[1] = std::min(lo_[1], y[i]); hi_[1] = std::max(hi_[1], y[i]);
+    lo_[2] = std::min(lo_[2], z[i]); hi_[2] = std::max(hi_[2], z[i]);
+  }
+  // Cells at least `radius` wide (so 27 cells cover the search sphere), and
+  // wider when stray particles would make the grid much larger than N.
+  double cell = radius;
+  const double volume = (hi_[0] - lo_[0] + radius) * (hi_[1] - lo_[1] + radius) * (hi_[2] - lo_[2] + radius);
+  const double max_cells = 4.0 * static_cast<double>(n) + 1000.0;
+  if (volume / (cell * cell * cell) > max_cells) cell = std::cbrt(volume / max_cells);
+  inv_ = 1.0 / cell;
+  for (int d = 0; d < 3; ++d) dim_[d] = static_cast<std::int64_t>((hi_[d] - lo_[d]) * inv_) + 1;
+  const std::int64_t cells = dim_[0] * dim_[1] * dim_[2];
+
+  key_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int64_t c[3];
+    cell_of(x[i], y[i], z[i], c);
+    key_[i] = (c[2] * dim_[1] + c[1]) * dim_[0] + c[0];
+  }
+  // Counting sort by cell key (stable: within a cell the input order).
+  cell_start_.assign(static_cast<std::size_t>(cells) + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[key_[i] + 1];
+  for (std::int64_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  sorted_.resize(n);
+  cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) sorted_[cursor_[key_[i]]++] = static_cast<std::int32_t>(i);
+}
+
+namespace {
+
+// The bits of a 21-bit coordinate spread to every third bit (Morton order).
+std::uint64_t spread3(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+}  // namespace
+
+bool NeighbourList::cell_order(const double* x, const double* y, const double* z, std::size_t n, double radius,
+                               std::vector<std::int32_t>& order) {
+  order.resize(n);
+  if (n == 0) return false;
+  bin(x, y, z, n, radius);
+  // Cells in Morton (Z) order: nearby cells are near in memory along all three axes,
+  // not only along x as with a row-major key.
+  morton_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int64_t c[3];
+    cell_of(x[i], y[i], z[i], c);
+    const std::uint64_t code = spread3(c[0]) | spread3(c[1]) << 1 | spread3(c[2]) << 2;
+    morton_[i] = {code, static_cast<std::int32_t>(i)};
+  }
+  std::sort(morton_.begin(), morton_.end());  // ties by index: stable within a cell
+  bool moved = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    order[k] = morton_[k].second;
+    moved = moved || order[k] != static_cast<std::int32_t>(k);
+  }
+  return moved;
+}
+
 void NeighbourList::build(const double* x, const double* y, const double* z, std::size_t n, std::size_t n_query,
                           double radius) {
   radius_ = radius;
@@ -13,42 +85,9 @@ void NeighbourList::build(const double* x, const double* y, const double* z, std
     index_.clear();
     return;
   }
-  double lo[3] = {x[0], y[0], z[0]}, hi[3] = {x[0], y[0], z[0]};
-  for (std::size_t i = 1; i < n; ++i) {
-    lo[0] = std::min(lo[0], x[i]); hi[0] = std::max(hi[0], x[i]);
-    lo[1] = std::min(lo[1], y[i]); hi[1] = std::max(hi[1], y[i]);
-    lo[2] = std::min(lo[2], z[i]); hi[2] = std::max(hi[2], z[i]);
-  }
-  // Cells at least `radius` wide (so 27 cells cover the search sphere), and
-  // wider when stray particles would make the grid much larger than N.
-  double cell = radius;
-  const double volume = (hi[0] - lo[0] + radius) * (hi[1] - lo[1] + radius) * (hi[2] - lo[2] + radius);
-  const double max_cells = 4.0 * static_cast<double>(n) + 1000.0;
-  if (volume / (cell * cell * cell) > max_cells) cell = std::cbrt(volume / max_cells);
-  const double inv = 1.0 / cell;
-  std::int64_t dim[3];
-  for (int d = 0; d < 3; ++d) dim[d] = static_cast<std::int64_t>((hi[d] - lo[d]) * inv) + 1;
-  const std::int64_t cells = dim[0] * dim[1] * dim[2];
-
-  key_.resize(n);
-  auto cell_of = [&](std::size_t i, std::int64_t c[3]) {
-    c[0] = std::min<std::int64_t>(static_cast<std::int64_t>((x[i] - lo[0]) * inv), dim[0] - 1);
-    c[1] = std::min<std::int64_t>(static_cast<std::int64_t>((y[i] - lo[1]) * inv), dim[1] - 1);
-    c[2] = std::min<std::int64_t>(static_cast<std::int64_t>((z[i] - lo[2]) * inv), dim[2] - 1);
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    std::int64_t c[3];
-    cell_of(i, c);
-    key_[i] = (c[2] * dim[1] + c[1]) * dim[0] + c[0];
-  }
-  // Counting sort by cell key.
-  cell_start_.assign(static_cast<std::size_t>(cells) + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++cell_start_[key_[i] + 1];
-  for (std::int64_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  sorted_.resize(n);
-  cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) sorted_[cursor_[key_[i]]++] = static_cast<std::int32_t>(i);
-
+  bin(x, y, z, n, radius);
+  const std::int64_t* dim = dim_;
+  auto cell_of = [&](std::size_t i, std::int64_t c[3]) { this->cell_of(x[i], y[i], z[i], c); };
   start_.resize(n_query + 1);
   index_.clear();
   const double r2 = radius * radius;

@@ -21,13 +21,28 @@ inline V4 min4(V4 a, V4 b) { return b < a ? b : a; }  // as std::min(a, b)
 // Lanes summed in one fixed order, the same on every path.
 inline double sum4(V4 a) { return (a[0] + a[1]) + (a[2] + a[3]); }
 
-// Field c of the four records of pairs k..k+3.
+typedef std::int64_t I4 __attribute__((vector_size(32)));
+
+// The four records of pairs k..k+3, read four fields at a time and
+// transposed (4 loads and 8 shuffles give 4 fields of 4 pairs): field c of
+// pair l is f[c][l]. Shuffles move values exactly, so every path has the same bits.
+template <std::size_t Stride>
 struct Gather4 {
-  const double* r[4];
-  Gather4(const double* rec, std::size_t stride, const std::int32_t* pj) {
-    for (int l = 0; l < 4; ++l) r[l] = rec + stride * static_cast<std::size_t>(pj[l]);
+  V4 f[Stride];
+  Gather4(const double* rec, const std::int32_t* pj) {
+    const double* r[4];
+    for (int l = 0; l < 4; ++l) r[l] = rec + Stride * static_cast<std::size_t>(pj[l]);
+    for (std::size_t c = 0; c < Stride; c += 4) {
+      const V4 a = load4(r[0] + c), b = load4(r[1] + c), d = load4(r[2] + c), e = load4(r[3] + c);
+      const V4 t0 = __builtin_shuffle(a, b, I4{0, 4, 2, 6}), t1 = __builtin_shuffle(a, b, I4{1, 5, 3, 7});
+      const V4 t2 = __builtin_shuffle(d, e, I4{0, 4, 2, 6}), t3 = __builtin_shuffle(d, e, I4{1, 5, 3, 7});
+      f[c] = __builtin_shuffle(t0, t2, I4{0, 1, 4, 5});
+      f[c + 1] = __builtin_shuffle(t1, t3, I4{0, 1, 4, 5});
+      f[c + 2] = __builtin_shuffle(t0, t2, I4{2, 3, 6, 7});
+      f[c + 3] = __builtin_shuffle(t1, t3, I4{2, 3, 6, 7});
+    }
   }
-  V4 operator()(int c) const { return V4{r[0][c], r[1][c], r[2][c], r[3][c]}; }
+  V4 operator()(int c) const { return f[c]; }
 };
 
 inline void gradient_impl(const double* rec, const std::int32_t* pj, double* pw, double* pa, std::size_t first,
@@ -38,7 +53,7 @@ inline void gradient_impl(const double* rec, const std::int32_t* pj, double* pw,
   V4 Mxx = zero, Mxy = zero, Mxz = zero, Myy = zero, Myz = zero, Mzz = zero;
   V4 L0 = zero, L1 = zero, L2 = zero, L3 = zero, L4 = zero, L5 = zero, L6 = zero, L7 = zero, L8 = zero;
   for (std::size_t k = first; k < last; k += 4) {
-    const Gather4 g(rec, kGradStride, pj + k);
+    const Gather4<kGradStride> g(rec, pj + k);
     const V4 r = sqrt4(load4(pw + k));
     const V4 q = r * c.inv_h, t = 1.0 - 0.5 * q, t3 = t * t * t;
     const V4 wr = c.wr_scale * t3;
@@ -75,7 +90,7 @@ inline void force_impl(const double* rec, const std::int32_t* pj, const double* 
   V4 ag0 = zero, ag1 = zero, ag2 = zero, fa0 = zero, fa1 = zero, fa2 = zero;
   V4 fv0 = zero, fv1 = zero, fv2 = zero;
   for (std::size_t k = first; k < last; k += 4) {
-    const Gather4 g(rec, kForceStride, pj + k);
+    const Gather4<kForceStride> g(rec, pj + k);
     const V4 dx = xi - g(0), dy = yi - g(1), dz = zi - g(2);  // x_ij
     const V4 wr = load4(pw + k);
     const V4 g0 = dx * wr, g1 = dy * wr, g2 = dz * wr;  // grad_i W_ij

@@ -13,8 +13,9 @@ constexpr std::size_t kPairLanes = 4;
 
 // Per-particle records the neighbours read (see SphSolver): x y z V vx vy vz intact
 constexpr std::size_t kGradStride = 8;
-// x y z V vx vy vz m c rho P[9] R[6], P = sigma C, R the artificial stress
-constexpr std::size_t kForceStride = 25;
+// x y z V vx vy vz m c rho P[9] R[6] and 3 unused (whole groups of four),
+// P = sigma C, R the artificial stress
+constexpr std::size_t kForceStride = 28;
 
 struct GradientConstants {
   double inv_h;     // 1/h

@@ -33,6 +33,10 @@ struct Particles {
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);  // real + ghosts
+  // Real particle k takes the state of particle order[k] (ghosts are rebuilt
+  // after); the scratch buffers keep their capacity between calls.
+  void permute(const std::int32_t* order, std::vector<double>& scratch, std::vector<std::uint8_t>& scratch8,
+               std::vector<std::int32_t>& scratch32);
 };
 
 }  // namespace erosion::sph

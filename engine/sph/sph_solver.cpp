@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numeric>
 
+#include "core/permute.hpp"
 #include "sph/pair_sums.hpp"
 #include "sph/wendland_kernel.hpp"
 
@@ -117,7 +118,55 @@ void SphSolver::refresh_energy() {
   if (body_) body_->add_energy(energy_);
 }
 
+bool SphSolver::resort_by_cell(double cell) {
+  const std::size_t n = p_.n_real;
+  if (!list_.cell_order(p_.x.data(), p_.y.data(), p_.z.data(), n, cell, order_)) return false;
+  p_.permute(order_.data(), scratch_, scratch8_, scratch32_);
+  // The forces of the last step (the next kick books their work) and the settling mask.
+  for (auto* v : {&fav_, &fas_, &fcon_}) permute_records(*v, order_.data(), n, 3, scratch_);
+  if (damped_.size() == n) permute_records(damped_, order_.data(), n, 1, scratch8_);
+  new_index_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) new_index_[order_[k]] = static_cast<std::int32_t>(k);
+  if (body_) body_->renumber_particles(new_index_.data());
+  return true;
+}
+
 void SphSolver::rebuild_neighbours() {
+  build_list();
+  // Neighbours in space next to each other in memory, so that the pair
+  // passes gather from few cache lines. Reordering costs a permutation and
+  // changes the summation order, so it is done only when the order has gone
+  // bad: the mean index distance of the pairs beyond twice that of a
+  // lattice-ordered block (N^(2/3)), or beyond 1.5 x its value after the
+  // last reorder (particles have moved).
+  if (!opt_.resort_by_cell) return;
+  const double spread = mean_pair_index_distance();
+  const double lattice = std::pow(static_cast<double>(p_.n_real), 2.0 / 3.0);
+  if (spread > 2.0 * lattice || (sorted_spread_ > 0 && spread > 1.5 * sorted_spread_)) {
+    if (resort_by_cell(opt_.spacing)) {
+      ++reorders_;
+      build_list();
+    }
+    sorted_spread_ = mean_pair_index_distance();
+  }
+}
+
+double SphSolver::mean_pair_index_distance() const {
+  const std::size_t n = p_.n_real;
+  const std::int32_t* nb = list_.index();
+  double sum = 0;
+  std::size_t pairs = 0;
+#pragma omp parallel for schedule(static) reduction(+ : sum, pairs)
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
+      if (static_cast<std::size_t>(nb[k]) < n) {  // ghosts sit after the real particles
+        sum += std::fabs(static_cast<double>(nb[k]) - static_cast<double>(i));
+        ++pairs;
+      }
+  return pairs ? sum / static_cast<double>(pairs) : 0.0;
+}
+
+void SphSolver::build_list() {
   const std::size_t n = p_.n_real;
   const double cutoff = 2.0 * h_ + skin_;
   // Mirror ghosts of every particle within the cutoff of the plane y = 0.
@@ -281,7 +330,12 @@ void SphSolver::update_material_particles() {
     p_.sound_speed[i] = model_.wave_speed(p_.mat.density[i]);
     double* R = &p_.R[6 * i];
     std::fill(R, R + 6, 0.0);
-    if (as_on && (s[0] > 0 || s[4] > 0 || s[8] > 0 || s[1] != 0 || s[2] != 0 || s[5] != 0)) {
+    // Gershgorin: if every row's diagonal plus its off-diagonal magnitudes is
+    // <= 0, no principal stress is tensile and R = 0 without the eigen-decomposition.
+    const bool maybe_tensile = s[0] + std::fabs(s[1]) + std::fabs(s[2]) > 0 ||
+                               s[4] + std::fabs(s[1]) + std::fabs(s[5]) > 0 ||
+                               s[8] + std::fabs(s[2]) + std::fabs(s[5]) > 0;
+    if (as_on && maybe_tensile) {
       // Gray et al. (2001): R^a = -eps sigma^a / rho^2 for tensile principal stresses.
       Eigen::Matrix3d S;
       S << s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8];
@@ -319,6 +373,7 @@ void SphSolver::compute_forces_particles() {
     r[7] = p_.mass[j]; r[8] = p_.sound_speed[j]; r[9] = p_.mat.density[j];
     for (int c = 0; c < 9; ++c) r[10 + c] = p_.P[9 * j + c];
     for (int c = 0; c < 6; ++c) r[19 + c] = p_.R[6 * j + c];
+    r[25] = r[26] = r[27] = 0.0;
   }
   const std::int32_t* pj = pair_j_.data();
   const double* pw = pair_w_.data();

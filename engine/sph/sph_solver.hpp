@@ -35,6 +35,7 @@ struct SphOptions {
   double artificial_stress = 0.3;       // Gray et al. epsilon; 0 switches it off
   double artificial_stress_exponent = 4.0;
   double skin_ratio = 0.3;              // Verlet skin / h
+  bool resort_by_cell = true;           // reorder the particles by cell when their memory order has gone bad
   bool symmetry_y = false;              // mirror ghosts across y = 0
   double contact_stiffness_factor = 0.2;  // kappa
   double contact_thickness_ratio = 0.5;   // particle contact radius / spacing
@@ -79,6 +80,9 @@ class SphSolver {
   const NeighbourList& neighbours() const { return list_; }
   double smoothing_length() const { return h_; }
   std::size_t list_builds() const { return builds_; }
+  // How often the particles were reordered by cell (their indices change then;
+  // `origin` follows them).
+  std::size_t reorders() const { return reorders_; }
 
   double failed_mass() const;
   // Intact mass not connected (bonds shorter than 1.5 spacings) to the largest intact body.
@@ -90,6 +94,9 @@ class SphSolver {
 
  private:
   void rebuild_neighbours();
+  void build_list();
+  bool resort_by_cell(double cell);  // false if the order was already that
+  double mean_pair_index_distance() const;
   void refresh_ghosts();
   void compute_velocity_gradient_particles();
   void update_material_particles();
@@ -113,7 +120,8 @@ class SphSolver {
   double h_ = 0, skin_ = 0, kernel_at_spacing_ = 0;
   double time_ = 0, dt_ = 0, dt_prev_ = 0, dt_first_ = 0;
   long steps_ = 0;
-  std::size_t builds_ = 0;
+  std::size_t builds_ = 0, reorders_ = 0;
+  double sorted_spread_ = 0;                    // mean pair index distance after the last reorder
   EnergyLedger own_energy_;                     // the particles' and spheres' share
   EnergyLedger energy_;                         // with the attached body's added
   AttachedBody* body_ = nullptr;
@@ -121,6 +129,10 @@ class SphSolver {
   std::vector<double> C_;                       // 9 per particle: gradient correction
   std::vector<double> fav_, fas_, fcon_;        // 3 per particle: viscous, artificial stress, contact forces
   std::vector<double> xb_, yb_, zb_;            // positions at the last list build
+  std::vector<std::int32_t> order_, new_index_;  // cell reorder: new -> old, old -> new
+  std::vector<double> scratch_;
+  std::vector<std::uint8_t> scratch8_;
+  std::vector<std::int32_t> scratch32_;
   // Pairs inside the support this step, compacted at the front of each
   // particle's candidate range: shared by the gradient and force passes.
   std::vector<std::int32_t> pair_j_;

@@ -54,33 +54,33 @@ TEST_CASE("A plane pulse crosses from SPH into FE: transmitted within 10 %, refl
   sph::SphSolver s(m, so);
   sph::Particles& p = s.particles();
   sph::fill_box(p, m, e, {-3 * e, 3 * e, -3 * e, 3 * e, -60 * e, 0});
-  std::vector<std::size_t> piston;
-  for (std::size_t i = 0; i < p.n_real; ++i) {
-    p.fixed[i] = sph::kFixX | sph::kFixY;
-    if (p.z[i] > -3 * e) { p.fixed[i] = sph::kFixAll; piston.push_back(i); }
-  }
+  // The piston and the station by creation position, found every step: the solver reorders its particles by cell.
+  auto piston = [&](std::size_t i) { return p.z0[i] > -3 * e; };
+  auto station = [&](std::size_t i) { return std::fabs(p.z0[i] + 45.5 * e) < 0.1 * e; };
+  for (std::size_t i = 0; i < p.n_real; ++i) p.fixed[i] = piston(i) ? sph::kFixAll : sph::kFixX | sph::kFixY;
   coupling::TiedFeBody tie(body, false);
   REQUIRE(tie.tie(p, 0.75 * e) == 36);  // the bottom layer of 6 x 6 particles
   s.attach(&tie);
   s.initialize();
   const double c = m.wave_speed(m.rho0), duration = 20 * e / c;
-  std::vector<std::size_t> sph_station, fe_station;
-  for (std::size_t i = 0; i < p.n_real; ++i)
-    if (std::fabs(p.z0[i] + 45.5 * e) < 0.1 * e) sph_station.push_back(i);
+  std::vector<std::size_t> fe_station;
   for (std::size_t a = 0; a < body.nodes(); ++a)
     if (std::fabs(body.z[a] + 75 * e) < 0.1 * e) fe_station.push_back(a);
-  REQUIRE(!sph_station.empty());
   REQUIRE(!fe_station.empty());
   double incident = 0, reflected = 0, transmitted = 0;
   while (s.time() < 130 * e / c) {
     const double t = s.time() + 0.5 * s.dt();
     const double sn = t < duration ? std::sin(M_PI * t / duration) : 0.0;
-    for (std::size_t i : piston) p.vz[i] = -sn * sn;
+    for (std::size_t i = 0; i < p.n_real; ++i)
+      if (piston(i)) p.vz[i] = -sn * sn;
     REQUIRE(s.step().ok);
     double vs = 0, vf = 0;
-    for (std::size_t i : sph_station) vs += p.vz[i];
+    int in_station = 0;
+    for (std::size_t i = 0; i < p.n_real; ++i)
+      if (station(i)) { vs += p.vz[i]; ++in_station; }
+    REQUIRE(in_station > 0);
     for (std::size_t a : fe_station) vf += body.vz[a];
-    vs /= sph_station.size();
+    vs /= in_station;
     vf /= fe_station.size();
     const double tc = s.time() * c / e;  // time in spacings of travel
     if (tc < 72) incident = std::max(incident, -vs);  // the incident pulse passes in [45, 66]
@@ -136,4 +136,72 @@ TEST_CASE("Momentum of SPH particles, FE nodes and sphere is conserved to round-
   }
   // The energy ledger closes too (contact, viscosity, hourglass, internal, kinetic).
   CHECK(std::fabs(s.energy().balance_error()) < 0.02);
+}
+
+TEST_CASE("Particles in a shuffled order are reordered by cell once and give the lattice-order answer",
+          "[coupling]") {
+  // Memory order is a speed matter only: the same coupled impact with its
+  // particles created in a random order is reordered at the first list build
+  // (the tie follows its particles), and ends where the lattice-ordered run
+  // does, to round-off (sums run in another order).
+  const MaterialModel m = ti64("ti6al4v.json");
+  const double e = 1e-5;
+  fe::GradedBlockSpec g;
+  g.half_width = 2e-4;
+  g.depth = 2e-4;
+  g.fine_half_width = 6e-5;
+  g.fine_depth = 6e-5;
+  g.fine_size = e;
+  g.growth = 1.3;
+  g.half_model = false;
+  g.hole = true;
+  struct Outcome {
+    double sphere_vz, sphere_x, peak_force, mesh_kinetic;
+    std::size_t reorders;
+  };
+  auto simulate = [&](bool shuffle) {
+    fe::FeBody body(m, fe::FeOptions{}, fe::build_graded_block(g));
+    sph::SphOptions so;
+    so.spacing = e;
+    sph::SphSolver s(m, so);
+    sph::Particles& p = s.particles();
+    sph::fill_box(p, m, e, {-6e-5, 6e-5, -6e-5, 6e-5, -6e-5, 0});
+    if (shuffle) {
+      std::vector<std::int32_t> order(p.n_real);
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::int32_t>(i);
+      std::uint64_t state = 11;
+      for (std::size_t i = order.size() - 1; i > 0; --i) {  // Fisher-Yates with a fixed LCG
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        std::swap(order[i], order[(state >> 33) % (i + 1)]);
+      }
+      std::vector<double> s1;
+      std::vector<std::uint8_t> s8;
+      std::vector<std::int32_t> s32;
+      p.permute(order.data(), s1, s8, s32);
+    }
+    coupling::TiedFeBody tie(body, false);
+    REQUIRE(tie.tie(p, 0.75 * e) > 0);
+    s.attach(&tie);
+    sph::RigidSphere b;
+    b.radius = 5e-5;
+    b.mass = 7890 * 4.0 / 3.0 * M_PI * std::pow(5e-5, 3);
+    b.z = b.radius + 1e-7;
+    b.x = 2e-5;
+    b.vz = -100;
+    b.vx = 40;
+    s.add_sphere(b);
+    s.initialize();
+    for (int k = 0; k < 500; ++k) REQUIRE(s.step().ok);
+    REQUIRE(s.spheres()[0].touched);
+    return Outcome{s.spheres()[0].vz, s.spheres()[0].x, s.spheres()[0].peak_force, body.kinetic_energy(),
+                   s.reorders()};
+  };
+  const Outcome lattice = simulate(false), shuffled = simulate(true);
+  CHECK(lattice.reorders == 0);  // creation order is already a good one
+  CHECK(shuffled.reorders == 1);
+  INFO("sphere vz " << lattice.sphere_vz << " / " << shuffled.sphere_vz << " m/s");
+  CHECK(shuffled.sphere_vz == Approx(lattice.sphere_vz).epsilon(1e-9));
+  CHECK(shuffled.sphere_x == Approx(lattice.sphere_x).epsilon(1e-12));
+  CHECK(shuffled.peak_force == Approx(lattice.peak_force).epsilon(1e-9));
+  CHECK(shuffled.mesh_kinetic == Approx(lattice.mesh_kinetic).epsilon(1e-8));
 }

@@ -121,11 +121,10 @@ TEST_CASE("Elastic wave travels at the longitudinal speed within 3 %", "[verific
   const double c_theory = m.wave_speed(m.rho0);
   REQUIRE(c_theory == Approx(6240).epsilon(0.002));
   const double stations[3] = {15.5 * d, 30.5 * d, 45.5 * d};
-  std::vector<std::size_t> members[3];
-  for (int k = 0; k < 3; ++k)
-    for (std::size_t i = 0; i < p.n_real; ++i)
-      if (std::fabs(p.x0[i] - stations[k]) < 0.1 * d && p.y0[i] < 3 * d && std::fabs(p.z0[i]) < 3 * d)
-        members[k].push_back(i);
+  // Members by creation position, found every step: the solver reorders its particles by cell.
+  auto member = [&](int k, std::size_t i) {
+    return std::fabs(p.x0[i] - stations[k]) < 0.1 * d && p.y0[i] < 3 * d && std::fabs(p.z0[i]) < 3 * d;
+  };
   std::vector<double> times, speed[3];
   const double ramp = 10 * d / c_theory;
   while (s.time() < 75 * d / c_theory) {
@@ -136,8 +135,11 @@ TEST_CASE("Elastic wave travels at the longitudinal speed within 3 %", "[verific
     times.push_back(s.time());
     for (int k = 0; k < 3; ++k) {
       double sum = 0;
-      for (std::size_t i : members[k]) sum += p.vx[i];
-      speed[k].push_back(sum / members[k].size());
+      int count = 0;
+      for (std::size_t i = 0; i < p.n_real; ++i)
+        if (member(k, i)) { sum += p.vx[i]; ++count; }
+      REQUIRE(count > 0);
+      speed[k].push_back(sum / count);
     }
   }
   double arrival[3];
@@ -239,10 +241,8 @@ ShockMeasurement plate_impact(double u_p, double av_alpha) {
   }
   s.initialize();
   const double stations[2] = {30.5 * d, 60.5 * d};
-  std::vector<std::size_t> members[2];
-  for (int k = 0; k < 2; ++k)
-    for (std::size_t i = 0; i < p.n_real; ++i)
-      if (std::fabs(p.x0[i] - stations[k]) < 0.1 * d) members[k].push_back(i);
+  // Members by creation position, found every step: the solver reorders its particles by cell.
+  auto member = [&](int k, std::size_t i) { return std::fabs(p.x0[i] - stations[k]) < 0.1 * d; };
   const double us_theory = m.eos.C0_m_s + m.eos.S * u_p;
   std::vector<double> times, speed[2];
   while (s.time() < (stations[1] + 15 * d) / us_theory) {
@@ -250,8 +250,11 @@ ShockMeasurement plate_impact(double u_p, double av_alpha) {
     times.push_back(s.time());
     for (int k = 0; k < 2; ++k) {
       double sum = 0;
-      for (std::size_t i : members[k]) sum += p.vx[i];
-      speed[k].push_back(sum / members[k].size());
+      int count = 0;
+      for (std::size_t i = 0; i < p.n_real; ++i)
+        if (member(k, i)) { sum += p.vx[i]; ++count; }
+      REQUIRE(count > 0);
+      speed[k].push_back(sum / count);
     }
   }
   double arrival[2];
@@ -336,11 +339,14 @@ TEST_CASE("An eroded (failed) particle flies on ballistically and no intact part
   p.mat.failed[k] = 1;
   p.vx[k] = 50.0;
   const double x0 = p.x[k];
+  const std::int32_t id = p.origin[k];  // the solver may reorder its particles: follow this one by origin
   double t = 0;
   for (int n = 0; n < 200; ++n) {
     REQUIRE(s.step().ok);
     t = s.time();
   }
+  k = std::find(p.origin.begin(), p.origin.begin() + p.n_real, id) - p.origin.begin();
+  REQUIRE(k < p.n_real);
   CHECK(p.vx[k] == 50.0);
   CHECK(p.vy[k] == 0.0);
   CHECK(p.vz[k] == 0.0);
