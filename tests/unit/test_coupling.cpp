@@ -20,6 +20,33 @@ MaterialModel ti64(const char* name) {
   return model;
 }
 
+// A block 400 x 400 x 200 um around a hole of 120 x 120 x 60 um (the SPH
+// zone) with elements of the spacing e next to it, growing by 1.3.
+fe::GradedBlockSpec zone_block(double e) {
+  fe::GradedBlockSpec g;
+  g.half_width = 2e-4;
+  g.depth = 2e-4;
+  g.fine_half_width = 6e-5;
+  g.fine_depth = 6e-5;
+  g.fine_size = e;
+  g.growth = 1.3;
+  g.half_model = false;
+  g.hole = true;
+  return g;
+}
+
+// A 100 um steel sphere just above the zone, at 108 m/s and 22 deg off the normal.
+sph::RigidSphere oblique_sphere() {
+  sph::RigidSphere b;
+  b.radius = 5e-5;
+  b.mass = 7890 * 4.0 / 3.0 * M_PI * std::pow(5e-5, 3);
+  b.z = b.radius + 1e-7;
+  b.x = 2e-5;
+  b.vz = -100;
+  b.vx = 40;
+  return b;
+}
+
 }  // namespace
 
 TEST_CASE("A plane pulse crosses from SPH into FE: transmitted within 10 %, reflected energy under 10 %",
@@ -96,15 +123,7 @@ TEST_CASE("Momentum of SPH particles, FE nodes and sphere is conserved to round-
   // A free SPH zone tied into a free mesh (no dampers, nothing held), hit by a sphere.
   const MaterialModel m = ti64("ti6al4v.json");
   const double e = 1e-5;
-  fe::GradedBlockSpec g;
-  g.half_width = 2e-4;
-  g.depth = 2e-4;
-  g.fine_half_width = 6e-5;
-  g.fine_depth = 6e-5;
-  g.fine_size = e;
-  g.growth = 1.3;
-  g.half_model = false;
-  g.hole = true;
+  fe::GradedBlockSpec g = zone_block(e);
   g.absorbing_bottom = g.absorbing_sides = false;
   fe::FeBody body(m, fe::FeOptions{}, fe::build_graded_block(g));
   sph::SphOptions so;
@@ -114,13 +133,7 @@ TEST_CASE("Momentum of SPH particles, FE nodes and sphere is conserved to round-
   coupling::TiedFeBody tie(body, false);
   REQUIRE(tie.tie(s.particles(), 0.75 * e) > 0);
   s.attach(&tie);
-  sph::RigidSphere b;
-  b.radius = 5e-5;
-  b.mass = 7890 * 4.0 / 3.0 * M_PI * std::pow(5e-5, 3);
-  b.z = b.radius + 1e-7;
-  b.x = 2e-5;
-  b.vz = -100;
-  b.vx = 40;
+  const sph::RigidSphere b = oblique_sphere();
   s.add_sphere(b);
   s.initialize();
   double p0[3];
@@ -146,15 +159,7 @@ TEST_CASE("Particles in a shuffled order are reordered by cell once and give the
   // does, to round-off (sums run in another order).
   const MaterialModel m = ti64("ti6al4v.json");
   const double e = 1e-5;
-  fe::GradedBlockSpec g;
-  g.half_width = 2e-4;
-  g.depth = 2e-4;
-  g.fine_half_width = 6e-5;
-  g.fine_depth = 6e-5;
-  g.fine_size = e;
-  g.growth = 1.3;
-  g.half_model = false;
-  g.hole = true;
+  fe::GradedBlockSpec g = zone_block(e);
   struct Outcome {
     double sphere_vz, sphere_x, peak_force, mesh_kinetic;
     std::size_t reorders;
@@ -182,13 +187,7 @@ TEST_CASE("Particles in a shuffled order are reordered by cell once and give the
     coupling::TiedFeBody tie(body, false);
     REQUIRE(tie.tie(p, 0.75 * e) > 0);
     s.attach(&tie);
-    sph::RigidSphere b;
-    b.radius = 5e-5;
-    b.mass = 7890 * 4.0 / 3.0 * M_PI * std::pow(5e-5, 3);
-    b.z = b.radius + 1e-7;
-    b.x = 2e-5;
-    b.vz = -100;
-    b.vx = 40;
+    const sph::RigidSphere b = oblique_sphere();
     s.add_sphere(b);
     s.initialize();
     for (int k = 0; k < 500; ++k) REQUIRE(s.step().ok);
