@@ -211,6 +211,12 @@ void SphSolver::refresh_ghosts() {
   }
 }
 
+void SphSolver::pack_kinematics(std::size_t j, double* r) const {
+  r[0] = p_.x[j]; r[1] = p_.y[j]; r[2] = p_.z[j];
+  r[3] = p_.mass[j] / p_.mat.density[j];  // volume
+  r[4] = p_.vx[j]; r[5] = p_.vy[j]; r[6] = p_.vz[j];
+}
+
 void SphSolver::compute_velocity_gradient_particles() {
   const WendlandC2 W(h_);
   const double support2 = 4.0 * h_ * h_;
@@ -234,9 +240,7 @@ void SphSolver::compute_velocity_gradient_particles() {
 #pragma omp parallel for schedule(static)
   for (std::size_t j = 0; j < n_all; ++j) {
     double* r = &rec[kGradStride * j];
-    r[0] = p_.x[j]; r[1] = p_.y[j]; r[2] = p_.z[j];
-    r[3] = p_.mass[j] / p_.mat.density[j];
-    r[4] = p_.vx[j]; r[5] = p_.vy[j]; r[6] = p_.vz[j];
+    pack_kinematics(j, r);
     r[7] = p_.mat.failed[j] ? 0.0 : 1.0;
   }
   std::int32_t* pj = pair_j_.data();
@@ -367,9 +371,7 @@ void SphSolver::compute_forces_particles() {
 #pragma omp parallel for schedule(static)
   for (std::size_t j = 0; j < n_all; ++j) {
     double* r = &rec[kForceStride * j];
-    r[0] = p_.x[j]; r[1] = p_.y[j]; r[2] = p_.z[j];
-    r[3] = p_.mass[j] / p_.mat.density[j];
-    r[4] = p_.vx[j]; r[5] = p_.vy[j]; r[6] = p_.vz[j];
+    pack_kinematics(j, r);
     r[7] = p_.mass[j]; r[8] = p_.sound_speed[j]; r[9] = p_.mat.density[j];
     for (int c = 0; c < 9; ++c) r[10 + c] = p_.P[9 * j + c];
     for (int c = 0; c < 6; ++c) r[19 + c] = p_.R[6 * j + c];

@@ -98,6 +98,8 @@ class SphSolver {
   bool resort_by_cell(double cell);  // false if the order was already that
   double mean_pair_index_distance() const;
   void refresh_ghosts();
+  // The first seven values of both pair-pass records: x y z V vx vy vz.
+  void pack_kinematics(std::size_t j, double* r) const;
   void compute_velocity_gradient_particles();
   void update_material_particles();
   void cauchy_stress(std::size_t i, double* s) const;                  // sigma = s - p I, row-major

@@ -15,6 +15,17 @@ using namespace erosion::sph;
 
 namespace {
 
+// A 100 um steel sphere just above the surface z = 0, moving at (vx, 0, vz).
+RigidSphere steel_sphere(double vx, double vz) {
+  RigidSphere b;
+  b.radius = 5e-5;
+  b.mass = 7890 * 4.0 / 3.0 * M_PI * std::pow(5e-5, 3);
+  b.z = b.radius + 1e-6;
+  b.vz = vz;
+  b.vx = vx;
+  return b;
+}
+
 MaterialModel elastic_ti64() {
   MaterialData m = load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v-elastic.json");
   MaterialModel model = MaterialModel::from(m);
@@ -52,12 +63,7 @@ TEST_CASE("Total momentum of particles and sphere is conserved to round-off", "[
   o.spacing = 1e-5;
   SphSolver s(m, o);
   fill_box(s.particles(), m, o.spacing, {-1e-4, 1e-4, -1e-4, 1e-4, -1e-4, 0});
-  RigidSphere b;
-  b.radius = 5e-5;
-  b.mass = 7890 * 4.0 / 3.0 * M_PI * std::pow(5e-5, 3);
-  b.z = b.radius + 1e-6;
-  b.vz = -100;
-  b.vx = 40;
+  const RigidSphere b = steel_sphere(40, -100);
   s.add_sphere(b);
   s.initialize();
   double p0[3];
@@ -405,12 +411,7 @@ TEST_CASE("The AVX2 pair sums give the same bits as the portable ones", "[sph]")
     o.symmetry_y = true;
     auto s = std::make_unique<SphSolver>(m, o);
     fill_box(s->particles(), m, o.spacing, {-1.2e-4, 1.2e-4, 0, 1.2e-4, -1e-4, 0});
-    RigidSphere b;
-    b.radius = 5e-5;
-    b.mass = 7890 * 4.0 / 3.0 * M_PI * std::pow(5e-5, 3);
-    b.z = b.radius + 1e-6;
-    b.vz = -200;
-    b.vx = 60;
+    const RigidSphere b = steel_sphere(60, -200);
     s->add_sphere(b);
     s->initialize();
     for (int k = 0; k < 500; ++k) REQUIRE(s->step().ok);
