@@ -1,6 +1,7 @@
 #include "sweeps/executor.hpp"
 
 #include <omp.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -18,6 +19,12 @@
 #include <memory>
 
 namespace erosion {
+
+int usable_cores() {
+  cpu_set_t mask;
+  if (sched_getaffinity(0, sizeof(mask), &mask) == 0) return std::max(1, CPU_COUNT(&mask));
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 PoolLayout plan_pool(int cores, int requested_jobs, std::size_t case_count) {
   PoolLayout p;

@@ -26,6 +26,9 @@ struct PoolLayout {
 };
 // Divides `cores` between cases and threads so that workers * threads <= cores.
 PoolLayout plan_pool(int cores, int requested_jobs, std::size_t case_count);
+// The cores this process may run on: its CPU affinity mask (taskset, a cgroup
+// cpuset), not the machine's count, so a pinned study does not oversubscribe.
+int usable_cores();
 
 // ParaView snapshots, written by the worker that runs the case (snapshot_writer.hpp).
 struct SnapshotOptions {

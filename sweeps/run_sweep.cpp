@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
 #include "sweeps/case_store.hpp"
 #include "sweeps/executor.hpp"
@@ -43,7 +42,7 @@ RunOutcome run_sweep(const SweepSpec& spec, const std::string& out_dir, const Ru
     }
   }
 
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = usable_cores();
   const PoolLayout layout = plan_pool(cores, opt.jobs, todo.size());
   if (!opt.quiet)
     std::fprintf(stderr, "%s: %zu cases (%zu in this shard), %zu to run on %d workers x %d threads\n",
