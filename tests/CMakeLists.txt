@@ -26,10 +26,14 @@ add_test(NAME sweep.schemas_and_summary
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/schema_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
 
 # Verification specs: each carries its own checks; `erosion run` exits non-zero if one fails.
-foreach(spec sph-hertz sph-ti64-75 fe-hertz sph-fe-hertz sph-fe-hertz-coarse fe-ti64-75 sph-fe-ti64-75)
+foreach(spec sph-hertz sph-ti64-75 fe-hertz fe-ti64-75 sph-fe-ti64-75)
   add_test(NAME verify.${spec}
            COMMAND bash -c "d=$(mktemp -d) && $<TARGET_FILE:erosion> run ${CMAKE_SOURCE_DIR}/cases/verify/${spec}.json -o $d -j 1 -q --no-plots; rc=$?; rm -rf $d; exit $rc")
 endforeach()
+
+# Hertz on sph-fe at two resolutions: each passes its checks, and the error falls.
+add_test(NAME verify.sph_fe_hertz_converges
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/hertz_convergence_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
 
 # Where methods fail: the fe tier's border at 500 m/s, the sph tier past it.
 add_test(NAME stability.fe_fails_sph_completes_500
