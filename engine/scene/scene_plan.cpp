@@ -54,9 +54,13 @@ ScenePlan plan_scene(const CaseSpec& spec) {
     // sits at the same place in the particle lattice at every angle, speed
     // and zone size, so that a change of those is not also a change of
     // lattice phase (at 20 um that alone moved the 30 deg crater by a pit).
-    plan.aim_shift_x_m = s * std::round(-0.5 * (crater.crater_x_min_m + crater.crater_x_max_m) / s);
+    // An oblique sphere pushes a lip ahead of it, past the ODE footprint: so
+    // a further a cos(angle) downstream (+x). Without it, at 10 um, 30 deg,
+    // 105 m/s, failure reached the zone's downstream edge in the fifth impact.
+    const double lip = a * std::cos(spec.angle_deg * M_PI / 180.0);
+    plan.aim_shift_x_m = s * std::round(-0.5 * (crater.crater_x_min_m + crater.crater_x_max_m + lip) / s);
     plan.zone_half_width_x_m =
-        whole_spacings(0.5 * (crater.crater_x_max_m - crater.crater_x_min_m) + spread + margin, s);
+        whole_spacings(0.5 * (crater.crater_x_max_m - crater.crater_x_min_m + lip) + spread + margin, s);
     plan.zone_half_width_y_m = whole_spacings(a + spread + margin, s);
   }
   // Depth: repeated impacts deepen the crater (measured: about 1.35x after two), so twice the ODE depth,
