@@ -56,7 +56,7 @@ ScenePlan plan_scene(const CaseSpec& spec) {
     // lattice phase (at 20 um that alone moved the 30 deg crater by a pit).
     // An oblique sphere pushes a lip ahead of it, past the ODE footprint: so
     // a further a cos(angle) downstream (+x). Without it, at 10 um, 30 deg,
-    // 105 m/s, failure reached the zone's downstream edge in the fifth impact.
+    // 105 m/s, failure reached the zone's downstream edge in the third impact.
     const double lip = a * std::cos(spec.angle_deg * M_PI / 180.0);
     plan.aim_shift_x_m = s * std::round(-0.5 * (crater.crater_x_min_m + crater.crater_x_max_m + lip) / s);
     plan.zone_half_width_x_m =
