@@ -94,7 +94,7 @@ def main():
             limits[(tier, q)] = three_point_limit(s, values[q])
 
     print("Continuum limit, f = f_inf + C (spacing/a)^p through each tier's three runs:")
-    print(f"| tier | quantity | Hertz | limit | limit vs Hertz | order p |")
+    print("| tier | quantity | Hertz | limit | limit vs Hertz | order p |")
     print("|---|---|---|---|---|---|")
     for (tier, q), fit in limits.items():
         label, scale = next((l, k) for qq, l, k in QUANTITIES if qq == q)
