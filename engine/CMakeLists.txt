@@ -12,6 +12,7 @@ add_library(erosion_engine
   io/json_reader.cpp
   sph/particles.cpp
   sph/neighbour_list.cpp
+  sph/nonlocal_damage.cpp
   sph/sph_solver.cpp
   sph/pair_sums.cpp
   sph/lattice.cpp

@@ -52,6 +52,7 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
     if (q.friction_coefficient > 0)  // only when set, so that frictionless cases keep their ids
       model["params"]["friction_coefficient"] = q.friction_coefficient;
     if (q.launch_gap_m > 0) model["params"]["launch_gap_m"] = q.launch_gap_m;  // likewise
+    if (q.damage_radius_m > 0) model["params"]["damage_radius_m"] = q.damage_radius_m;  // likewise
     if (q.settle && q.settle_tolerance != SphParams{}.settle_tolerance)
       model["params"]["settle_tolerance"] = q.settle_tolerance;
     if (q.settle && q.settle_rate_per_s != SphParams{}.settle_rate_per_s)

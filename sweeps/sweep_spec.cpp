@@ -166,6 +166,14 @@ ModelSpec parse_model(JsonObjectReader& root) {
     q.heating = p.boolean_or("heating", q.heating);
     q.failure = p.boolean_or("failure", q.failure);
     q.friction_coefficient = p.in_range_or("friction_coefficient", 0.0, 2.0, q.friction_coefficient);
+    if (p.has("damage_radius_m")) {
+      if (out.tier == Tier::fe) throw InputError(p.pointer("damage_radius_m"), "is for the sph and sph-fe tiers (the fe tier's damage is local)");
+      q.damage_radius_m = p.in_range_or("damage_radius_m", 0.0, 1e-3, q.damage_radius_m);
+      if (q.damage_radius_m > 0 && q.damage_radius_m < q.spacing_m)
+        throw InputError(p.pointer("damage_radius_m"),
+                         "must be 0 (local damage) or at least spacing_m (" + json(q.spacing_m).dump() +
+                             "): a shorter radius averages over no neighbour");
+    }
     p.finish();
   } else if (mo.has("params")) {
     auto p = mo.object("params");

@@ -9,6 +9,7 @@ add_executable(erosion_tests
   unit/test_case_store.cpp
   unit/test_material_model.cpp
   unit/test_sph.cpp
+  unit/test_nonlocal_damage.cpp
   unit/test_fe.cpp
   unit/test_coupling.cpp
 )

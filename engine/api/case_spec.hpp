@@ -64,6 +64,7 @@ struct SphParams {
   bool settle_to_equilibrium = false;
   bool heating = true, failure = true;
   double friction_coefficient = 0;  // Coulomb, sphere-target (the sphere spins); 0: frictionless
+  double damage_radius_m = 0;       // SPH particles: non-local damage averaging radius; 0: local damage
 };
 
 // fe and sph-fe tiers: a graded hex8 block [-W, W] x [0, W] x [-D, 0] (the

@@ -106,8 +106,9 @@ inline YieldAt jc_yield(const MaterialModel& m, double eps_n, double x, double d
 }  // namespace
 
 PointUpdateInfo update_material_point(const MaterialModel& m, MaterialPoints& p, std::size_t i, const double* L,
-                                      double dt, double density_new) {
+                                      double dt, double density_new, double* local_damage_increment) {
   PointUpdateInfo info;
+  if (local_damage_increment) *local_damage_increment = 0.0;
   // Rate of deformation D and spin W.
   const double d00 = L[0], d11 = L[4], d22 = L[8];
   const double d01 = 0.5 * (L[1] + L[3]), d12 = 0.5 * (L[5] + L[7]), d20 = 0.5 * (L[6] + L[2]);
@@ -212,8 +213,10 @@ PointUpdateInfo update_material_point(const MaterialModel& m, MaterialPoints& p,
     const double triax = q > 0.0 ? std::clamp(p1 / q, -50.0, 50.0) : 0.0;
     const double eps_f = jc_failure_strain(m.damage, m.thermal, triax, dep / dt,
                                            m.strength.reference_strain_rate_s, p.temperature[i]);
-    p.damage[i] += eps_f > 0.0 ? dep / eps_f : 1.0;
-    if (p.damage[i] >= 1.0) {
+    const double increment = eps_f > 0.0 ? dep / eps_f : 1.0;
+    if (local_damage_increment) *local_damage_increment = increment;
+    else p.damage[i] += increment;
+    if (!local_damage_increment && p.damage[i] >= 1.0) {
       p.failed[i] = 1;
       t00 = t11 = t22 = t01 = t12 = t20 = 0.0;
     }

@@ -11,6 +11,8 @@
 //      in the end-of-step pressure (trapezoidal p dV work);
 //   5. Johnson-Cook damage D += d_eps / eps_f(s*, eps_dot, T), s* = p / q;
 //      at D >= 1 the point fails: no deviatoric stress and no tension from then on.
+//      A solver that regularises damage (sph/nonlocal_damage.hpp) asks for the
+//      local increment instead and applies the averaged one itself.
 // Johnson & Cook (1983, 1985); Hughes & Winget, IJNME 15 (1980) 1862.
 #include <cstddef>
 
@@ -46,8 +48,12 @@ struct PointUpdateInfo {
 // Advances point i through a step of length dt under the velocity gradient
 // L (row-major, L[3a+b] = d v_a / d x_b). density_new is the point's density
 // at the end of the step, from the kernel (continuity or element volume).
+// With local_damage_increment set, the point's damage is left as it was and
+// the step's Johnson-Cook increment dD = d_eps / eps_f is written there (0
+// for an elastic step or a failed point).
 PointUpdateInfo update_material_point(const MaterialModel& model, MaterialPoints& pts, std::size_t i,
-                                      const double* L, double dt, double density_new);
+                                      const double* L, double dt, double density_new,
+                                      double* local_damage_increment = nullptr);
 
 // Johnson-Cook flow stress of the model at a state (for tests and drivers).
 double model_flow_stress(const MaterialModel& model, double plastic_strain, double rate, double temperature);

@@ -109,6 +109,7 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
   opt.av_beta = sp.av_beta;
   opt.symmetry_y = half;
   opt.friction = sp.friction_coefficient;
+  opt.damage_radius = sp.damage_radius_m;
   SphSolver solver(model, opt);
   const double s = sp.spacing_m;
   std::unique_ptr<fe::FeBody> mesh_body;

@@ -47,7 +47,8 @@ inline void mirror9(const double* a, double* b) {
 
 }  // namespace
 
-SphSolver::SphSolver(const MaterialModel& model, const SphOptions& options) : model_(model), opt_(options) {
+SphSolver::SphSolver(const MaterialModel& model, const SphOptions& options)
+    : model_(model), opt_(options), damage_(options.damage_radius) {
   h_ = opt_.smoothing_ratio * opt_.spacing;
   skin_ = opt_.skin_ratio * h_;
   kernel_at_spacing_ = WendlandC2(h_).value(opt_.spacing);
@@ -169,17 +170,19 @@ double SphSolver::mean_pair_index_distance() const {
 void SphSolver::build_list() {
   const std::size_t n = p_.n_real;
   const double cutoff = 2.0 * h_ + skin_;
-  // Mirror ghosts of every particle within the cutoff of the plane y = 0.
+  // Mirror ghosts of every particle within reach of the plane y = 0: the
+  // kernel's cutoff, or the non-local damage radius if that is longer.
+  const double ghost_reach = std::max(cutoff, damage_.radius() + skin_);
   std::size_t ghosts = 0;
   if (opt_.symmetry_y)
     for (std::size_t i = 0; i < n; ++i)
-      if (p_.y[i] < cutoff) ++ghosts;
+      if (p_.y[i] < ghost_reach) ++ghosts;
   p_.resize(n + ghosts);
   p_.mat.resize(n + ghosts, model_);
   std::size_t g = n;
   if (opt_.symmetry_y)
     for (std::size_t i = 0; i < n; ++i)
-      if (p_.y[i] < cutoff) p_.ghost_source[g++] = static_cast<std::int32_t>(i);
+      if (p_.y[i] < ghost_reach) p_.ghost_source[g++] = static_cast<std::int32_t>(i);
   if (C_.size() < 9 * p_.size()) C_.resize(9 * p_.size(), 0.0);
   refresh_ghosts();
   list_.build(p_.x.data(), p_.y.data(), p_.z.data(), p_.size(), n, cutoff);
@@ -188,6 +191,7 @@ void SphSolver::build_list() {
     yb_[i] = p_.y[i];
     zb_[i] = p_.z[i];
   }
+  if (damage_.on()) damage_.rebuild(p_, list_, skin_);
   ++builds_;
 }
 
@@ -321,13 +325,17 @@ void SphSolver::store_stress_times_correction(std::size_t i, const double* s) {
 void SphSolver::update_material_particles() {
   const std::size_t n = p_.n_real;
   const bool as_on = opt_.artificial_stress > 0.0;
+  double* local_damage = damage_.on() ? damage_.local_increments(n) : nullptr;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (p_.mat.failed[i]) continue;  // eroded: its state is frozen
+    if (p_.mat.failed[i]) {  // eroded: its state is frozen
+      if (local_damage) local_damage[i] = 0.0;
+      continue;
+    }
     double* L = &p_.L[9 * i];  // prescribed-velocity particles deform with their motion too
     const double trL = L[0] + L[4] + L[8];
     const double rho_new = p_.mat.density[i] * std::exp(-trL * dt_);
-    update_material_point(model_, p_.mat, i, L, dt_, rho_new);
+    update_material_point(model_, p_.mat, i, L, dt_, rho_new, local_damage ? &local_damage[i] : nullptr);
     double s[9];
     cauchy_stress(i, s);
     store_stress_times_correction(i, s);
@@ -358,6 +366,9 @@ void SphSolver::update_material_particles() {
       }
     }
   }
+  // The averaged increments; a point failing here still exerts this step's
+  // stress (sigma C above), and drops out from the next step on.
+  if (local_damage) damage_.apply(p_);
 }
 
 void SphSolver::compute_forces_particles() {

@@ -11,7 +11,8 @@
 //                      + Monaghan (1992) artificial viscosity
 //                      + Gray, Monaghan & Swift (CMAME 190 (2001) 6641) artificial
 //                        stress against the tensile instability
-//   material           the shared material point update (materials/)
+//   material           the shared material point update (materials/), with the damage
+//                      increments optionally averaged over a fixed radius (nonlocal_damage.hpp)
 //   contact            penalty between spheres and intact particles, k = kappa m / dt^2
 //   symmetry           mirror ghosts across y = 0
 #include <string>
@@ -21,6 +22,7 @@
 #include "sph/attached_body.hpp"
 #include "sph/energy_ledger.hpp"
 #include "sph/neighbour_list.hpp"
+#include "sph/nonlocal_damage.hpp"
 #include "sph/pair_sums.hpp"
 #include "sph/particles.hpp"
 #include "sph/rigid_sphere.hpp"
@@ -40,6 +42,7 @@ struct SphOptions {
   double contact_stiffness_factor = 0.2;  // kappa
   double contact_thickness_ratio = 0.5;   // particle contact radius / spacing
   double friction = 0.0;                  // Coulomb coefficient between spheres and target (0: frictionless)
+  double damage_radius = 0.0;             // non-local damage averaging radius [m] (sph/nonlocal_damage.hpp); 0: local
   // stability guards
   double max_energy_error = 0.1;        // |balance error| above this: unstable
   double max_speed_m_s = 0;             // 0: 20 x the fastest sphere + the wave speed
@@ -119,6 +122,7 @@ class SphSolver {
   Particles p_;
   std::vector<RigidSphere> spheres_;
   NeighbourList list_;
+  NonlocalDamage damage_;
   double h_ = 0, skin_ = 0, kernel_at_spacing_ = 0;
   double time_ = 0, dt_ = 0, dt_prev_ = 0, dt_first_ = 0;
   long steps_ = 0;
