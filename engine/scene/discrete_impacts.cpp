@@ -301,6 +301,13 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
       r.cumulative_detached_mass_kg.push_back(solver.detached_mass() * (half ? 2.0 : 1.0));
       b.active = false;  // out of contact for good; its energy stays in the ledger as it left
       ++impacts_done;
+      {  // progress of a long case, one line per impact
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "impact %zu/%zu left contact at %.3g us (step %ld, %.0f s wall): failed %.4g ug in all",
+                      impacts_done, offsets.size(), 1e6 * solver.time(), solver.steps(),
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1e9 * failed);
+        observer.note(buf);
+      }
       if (impacts_done < offsets.size()) {
         if (sp.settle) begin_settling();
         else current = launch(impacts_done);

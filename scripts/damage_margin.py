@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""How close the SPH target is to failing, after each impact, from a study's snapshots.
+
+Usage: damage_margin.py STUDY_DIR [STUDY_DIR ...]
+For every case with snapshots (the spec's output.snapshot_interval_s), and
+for each impact k, the snapshot taken last before sphere k+1 appears (the
+final one for the last impact): the failed mass, and the intact mass whose
+Johnson-Cook damage D is at least 0.5 ... 0.95, in ug of the full model. A
+particle fails at D = 1 and D grows with the plastic strain, so the mass at
+D >= 1/(1+e) is about what would fail if the strain were e higher: a large
+mass just under D = 1 makes the failed mass follow any small error in the
+strain field (the spacing's, for one).
+"""
+import glob
+import json
+import os
+import sys
+
+import h5py
+import numpy as np
+
+THRESHOLDS = (0.5, 0.7, 0.8, 0.9, 0.95)
+
+
+def lattice_spacing(xyz):
+    xs = np.unique(np.round(xyz[:, 0], 12))
+    d = np.diff(xs)
+    return float(d[d > 0].min())
+
+
+def states_after_impacts(h):
+    keys = sorted(k for k in h if k.startswith("snapshot"))
+    spheres = [len(h[k]["spheres"]["xyz"]) for k in keys]
+    out = []
+    for n in range(1, max(spheres) + 1):
+        last = [k for k, s in zip(keys, spheres) if s == n]
+        if last:
+            out.append((n, last[-1]))
+    return keys[0], out
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    for study in sys.argv[1:]:
+        spec = json.load(open(os.path.join(study, "spec.resolved.json")))
+        rho = spec["target"]["material"]["density_kg_m3"]
+        for path in sorted(glob.glob(os.path.join(study, "snapshots", "*.h5"))):
+            with h5py.File(path, "r") as h:
+                first, after = states_after_impacts(h)
+                x0 = h[first]["particles"]["xyz"][:]
+                s = lattice_spacing(x0)
+                half = x0[:, 1].min() > 0
+                m_ug = rho * s**3 * (2.0 if half else 1.0) * 1e9
+                print(f"{study} {os.path.basename(path)[:-3]}: spacing {s * 1e6:.3g} um, "
+                      f"{len(x0)} particles ({'half' if half else 'full'} model), {m_ug:.4g} ug per particle (full)")
+                head = " ".join(f"D>={t:<4}" for t in THRESHOLDS)
+                print(f"  {'impact':>6} {'t_us':>6} {'failed':>8} {head}   max_eps")
+                for n, k in after:
+                    P = h[k]["particles"]
+                    D, failed = P["damage"][:], P["failed"][:] != 0
+                    cols = " ".join(f"{m_ug * np.count_nonzero((D >= t) & ~failed):7.3g}" for t in THRESHOLDS)
+                    eps = P["plastic_strain"][:][~failed]
+                    print(f"  {n:>6} {h[k].attrs['time_s'] * 1e6:6.3f} {m_ug * np.count_nonzero(failed):8.3g} "
+                          f"{cols}   {eps.max():.3f}")
+
+
+if __name__ == "__main__":
+    main()
