@@ -9,7 +9,9 @@ Johnson-Cook damage D is at least 0.5 ... 0.95, in ug of the full model. A
 particle fails at D = 1 and D grows with the plastic strain, so the mass at
 D >= 1/(1+e) is about what would fail if the strain were e higher: a large
 mass just under D = 1 makes the failed mass follow any small error in the
-strain field (the spacing's, for one).
+strain field (the spacing's, for one). Beside it: the intact volume (full
+model, 1e6 um^3) whose plastic strain is at least 0.1 and 0.2, and the
+largest plastic strain with where it is (r from the axis, z).
 """
 import glob
 import json
@@ -55,14 +57,18 @@ def main():
                 print(f"{study} {os.path.basename(path)[:-3]}: spacing {s * 1e6:.3g} um, "
                       f"{len(x0)} particles ({'half' if half else 'full'} model), {m_ug:.4g} ug per particle (full)")
                 head = " ".join(f"D>={t:<4}" for t in THRESHOLDS)
-                print(f"  {'impact':>6} {'t_us':>6} {'failed':>8} {head}   max_eps")
+                print(f"  {'impact':>6} {'t_us':>6} {'failed':>8} {head}   V(eps>=0.1) V(eps>=0.2)  max_eps at r, z (um)")
                 for n, k in after:
                     P = h[k]["particles"]
                     D, failed = P["damage"][:], P["failed"][:] != 0
                     cols = " ".join(f"{m_ug * np.count_nonzero((D >= t) & ~failed):7.3g}" for t in THRESHOLDS)
-                    eps = P["plastic_strain"][:][~failed]
+                    eps = np.where(failed, 0.0, P["plastic_strain"][:])
+                    v_um3 = (s * 1e6) ** 3 * (2.0 if half else 1.0) / 1e6
+                    x = P["xyz"][:]
+                    i = int(np.argmax(eps))
                     print(f"  {n:>6} {h[k].attrs['time_s'] * 1e6:6.3f} {m_ug * np.count_nonzero(failed):8.3g} "
-                          f"{cols}   {eps.max():.3f}")
+                          f"{cols}   {v_um3 * np.count_nonzero(eps >= 0.1):11.3g} {v_um3 * np.count_nonzero(eps >= 0.2):11.3g}"
+                          f"  {eps[i]:.3f} at {np.hypot(x[i, 0], x[i, 1]) * 1e6:.0f}, {x[i, 2] * 1e6:.0f}")
 
 
 if __name__ == "__main__":

@@ -70,6 +70,8 @@ cases = {
     "wave-clearance-unknown": (setp(["model"], {"tier": "sph-fe", "params": {"resolution": "quick", "wave_clearance": "never"}}), "/model/params/wave_clearance"),
     "sph-fe-no-spacing": (setp(["model"], {"tier": "sph-fe", "params": {"growth_ratio": 1.3}}), "/model/params/spacing_m"),
     "snapshot-interval-negative": (setp(["output", "snapshot_interval_s"], -1e-6), "/output/snapshot_interval_s"),
+    "semantic-damage-radius-below-spacing": (setp(["model"], {"tier": "sph-fe", "params": {"resolution": "quick", "damage_radius_m": 1e-5}}), "/model/params/damage_radius_m"),
+    "semantic-damage-radius-on-fe": (setp(["model"], {"tier": "fe", "params": {"resolution": "quick", "damage_radius_m": 4e-5}}), "/model/params/damage_radius_m"),
     "resolution-on-sph": (setp(["model"], {"tier": "sph", "params": {"resolution": "quick", "spacing_m": 2e-5, "block_half_width_m": 2e-4, "block_depth_m": 2e-4}}), "/model/params/resolution"),
     "semantic-snapshots-on-ode": (setp(["output", "snapshot_interval_s"], 1e-6), "/output/snapshot_interval_s"),
     "semantic-unknown-material": (setp(["target", "material"], "unobtainium"), "/target/material"),
