@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """How close the SPH target is to failing, after each impact, from a study's snapshots.
 
-Usage: damage_margin.py STUDY_DIR [STUDY_DIR ...]
+Usage: damage_margin.py [--split-um R] STUDY_DIR [STUDY_DIR ...]
 For every case with snapshots (the spec's output.snapshot_interval_s), and
 for each impact k, the snapshot taken last before sphere k+1 appears (the
 final one for the last impact): the failed mass, and the intact mass whose
@@ -11,12 +11,15 @@ D >= 1/(1+e) is about what would fail if the strain were e higher: a large
 mass just under D = 1 makes the failed mass follow any small error in the
 strain field (the spacing's, for one). Beside it: the intact volume (full
 model, 1e6 um^3) whose plastic strain is at least 0.1 and 0.2, and the
-largest plastic strain with where it is (r from the axis, z).
+largest plastic strain with where it is (r from the axis, z). Then, inside
+and outside r = R (default 100 um, inside the contact radius of a 90 deg,
+105 m/s impact of the reference study), the largest D and the intact mass
+at D >= 0.7: where the target is about to fail, the centre or the rim.
 """
+import argparse
 import glob
 import json
 import os
-import sys
 
 import h5py
 import numpy as np
@@ -42,9 +45,12 @@ def states_after_impacts(h):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    for study in sys.argv[1:]:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--split-um", type=float, default=100.0, help="radius between centre and rim [um]")
+    ap.add_argument("studies", nargs="+")
+    a = ap.parse_args()
+    split = a.split_um * 1e-6
+    for study in a.studies:
         spec = json.load(open(os.path.join(study, "spec.resolved.json")))
         rho = spec["target"]["material"]["density_kg_m3"]
         for path in sorted(glob.glob(os.path.join(study, "snapshots", "*.h5"))):
@@ -57,7 +63,8 @@ def main():
                 print(f"{study} {os.path.basename(path)[:-3]}: spacing {s * 1e6:.3g} um, "
                       f"{len(x0)} particles ({'half' if half else 'full'} model), {m_ug:.4g} ug per particle (full)")
                 head = " ".join(f"D>={t:<4}" for t in THRESHOLDS)
-                print(f"  {'impact':>6} {'t_us':>6} {'failed':>8} {head}   V(eps>=0.1) V(eps>=0.2)  max_eps at r, z (um)")
+                print(f"  {'impact':>6} {'t_us':>6} {'failed':>8} {head}   V(eps>=0.1) V(eps>=0.2)  max_eps at r, z (um)"
+                      f"  | r<{a.split_um:g}: max D, D>=0.7 | r>={a.split_um:g}: max D, D>=0.7")
                 for n, k in after:
                     P = h[k]["particles"]
                     D, failed = P["damage"][:], P["failed"][:] != 0
@@ -65,10 +72,18 @@ def main():
                     eps = np.where(failed, 0.0, P["plastic_strain"][:])
                     v_um3 = (s * 1e6) ** 3 * (2.0 if half else 1.0) / 1e6
                     x = P["xyz"][:]
+                    r = np.hypot(x[:, 0], x[:, 1])
                     i = int(np.argmax(eps))
+
+                    def zone(inside):
+                        live = inside & ~failed
+                        top = D[live].max() if live.any() else 0.0
+                        return f"{top:.2f}, {m_ug * np.count_nonzero(live & (D >= 0.7)):5.3g}"
+
                     print(f"  {n:>6} {h[k].attrs['time_s'] * 1e6:6.3f} {m_ug * np.count_nonzero(failed):8.3g} "
                           f"{cols}   {v_um3 * np.count_nonzero(eps >= 0.1):11.3g} {v_um3 * np.count_nonzero(eps >= 0.2):11.3g}"
-                          f"  {eps[i]:.3f} at {np.hypot(x[i, 0], x[i, 1]) * 1e6:.0f}, {x[i, 2] * 1e6:.0f}")
+                          f"  {eps[i]:.3f} at {r[i] * 1e6:.0f}, {x[i, 2] * 1e6:.0f}"
+                          f"  | {zone(r < split)} | {zone(r >= split)}")
 
 
 if __name__ == "__main__":
