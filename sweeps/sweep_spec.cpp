@@ -168,7 +168,8 @@ ModelSpec parse_model(JsonObjectReader& root) {
     q.friction_coefficient = p.in_range_or("friction_coefficient", 0.0, 2.0, q.friction_coefficient);
     if (p.has("damage_radius_m")) {
       if (out.tier == Tier::fe)
-        throw InputError(p.pointer("damage_radius_m"), "is for the sph and sph-fe tiers (the fe tier's damage is local)");
+        throw InputError(p.pointer("damage_radius_m"),
+                         "is for the sph and sph-fe tiers (the fe tier's damage is local)");
       q.damage_radius_m = p.in_range_or("damage_radius_m", 0.0, 1e-3, q.damage_radius_m);
       if (q.damage_radius_m > 0 && q.damage_radius_m < q.spacing_m)
         throw InputError(p.pointer("damage_radius_m"),

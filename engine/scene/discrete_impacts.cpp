@@ -303,9 +303,10 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
       ++impacts_done;
       {  // progress of a long case, one line per impact
         char buf[200];
-        std::snprintf(buf, sizeof buf, "impact %zu/%zu left contact at %.3g us (step %ld, %.0f s wall): failed %.4g ug in all",
-                      impacts_done, offsets.size(), 1e6 * solver.time(), solver.steps(),
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1e9 * failed);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::snprintf(buf, sizeof buf,
+                      "impact %zu/%zu left contact at %.3g us (step %ld, %.0f s wall): failed %.4g ug in all",
+                      impacts_done, offsets.size(), 1e6 * solver.time(), solver.steps(), wall, 1e9 * failed);
         observer.note(buf);
       }
       if (impacts_done < offsets.size()) {
