@@ -225,16 +225,18 @@ def reference_problem(ref):
     return None
 
 
-def error_basis(ref):
-    """Which quantity the plot compares at a point: the rate, or the depth where the reference rate is 0."""
+def error_bases(ref):
+    """Which quantities the plot compares at a point: each one the reference has a non-zero value of."""
     problem = reference_problem(ref)
     if problem:
-        return None, problem
-    if sr.finite(ref["erosion_rate_mg_per_g"]) and ref["erosion_rate_mg_per_g"] != 0:
-        return "erosion_rate", "erosion rate"
-    if sr.finite(ref["crater_depth_m"]) and ref["crater_depth_m"] != 0:
-        return "crater_depth", "crater depth (the reference erosion rate is 0)"
-    return None, "the reference has neither a non-zero rate nor a crater depth"
+        return [], problem
+    bases = [q for q, (key, _) in QUANTITIES.items() if sr.finite(ref[key]) and ref[key] != 0]
+    if not bases:
+        return [], "the reference has neither a non-zero rate nor a crater depth"
+    text = " and the ".join(QUANTITIES[q][1] for q in bases)
+    if "erosion_rate" not in bases:
+        text += " (the reference erosion rate is 0)"
+    return bases, text
 
 
 def attach_errors(records, ref):
@@ -292,14 +294,14 @@ def point_summaries(ladder, records):
             recs = [r for r in records if (r["angle_deg"], r["velocity_m_s"]) == (a, v)]
             ref = reference_of(ladder, records, (a, v))
             attach_errors(recs, ref)
-            basis, basis_text = error_basis(ref)
+            bases, basis_text = error_bases(ref)
             orders = {}
             for t in ladder["tiers"]:
                 if t["tier"] in sr.DISCRETE_TIERS:
                     series = sorted((r for r in recs if r["tier"] == t["tier"]), key=lambda r: r["spacing_m"])
                     orders[t["tier"]] = {q: observed_order(series, key) for q, (key, _) in QUANTITIES.items()}
             points.append({"angle_deg": a, "velocity_m_s": v, "reference": ref["label"] if ref else None,
-                           "error_basis": basis, "error_basis_text": basis_text, "observed_order": orders})
+                           "error_bases": bases, "error_basis_text": basis_text, "observed_order": orders})
     return points
 
 
@@ -324,7 +326,9 @@ def order_text(o, unit, scale):
 
 def point_table(point, recs):
     lines = [f"## {point['angle_deg']:g}°, {point['velocity_m_s']:g} m/s", "",
-             f"Reference: {point['reference'] or 'none'}; the plot's error is of the {point['error_basis_text']}.", "",
+             f"Reference: {point['reference'] or 'none'}; "
+             + (f"the plot's errors are of the {point['error_basis_text']}." if point["error_bases"]
+                else f"no errors plotted: {point['error_basis_text']}."), "",
              "| tier | spacing | status | wall time (s) | particles | elements | steps | rate (mg/g) | error, rate "
              "| crater depth (µm) | error, depth | rebound, last impact (m/s) |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -370,18 +374,17 @@ def write_markdown(path, ladder, points, records, machine, versions):
 
 
 def plot_series(ladder, points, records):
-    """(tier, point, basis, [(wall time, error)]) for every series with something to plot."""
+    """(tier, point, quantity, [(wall time, error)]) for every series with something to plot."""
     out = []
     for p in points:
-        if p["error_basis"] is None:
-            continue
-        for t in ladder["tiers"]:
-            pts = sorted((r["wall_time_s"], r["relative_error"][p["error_basis"]]) for r in records
-                         if r["tier"] == t["tier"] and (r["angle_deg"], r["velocity_m_s"]) == (p["angle_deg"], p["velocity_m_s"])
-                         and not r["is_reference"] and sr.finite(r["wall_time_s"]) and r["wall_time_s"] > 0
-                         and sr.finite(r["relative_error"][p["error_basis"]]) and r["relative_error"][p["error_basis"]] > 0)
-            if pts:
-                out.append((t["tier"], p, pts))
+        for q in p["error_bases"]:
+            for t in ladder["tiers"]:
+                pts = sorted((r["wall_time_s"], r["relative_error"][q]) for r in records
+                             if r["tier"] == t["tier"] and (r["angle_deg"], r["velocity_m_s"]) == (p["angle_deg"], p["velocity_m_s"])
+                             and not r["is_reference"] and sr.finite(r["wall_time_s"]) and r["wall_time_s"] > 0
+                             and sr.finite(r["relative_error"][q]) and r["relative_error"][q] > 0)
+                if pts:
+                    out.append((t["tier"], p, q, pts))
     return out
 
 
@@ -390,9 +393,9 @@ def plot_speed_accuracy(path, ladder, points, records, machine):
     colours = plt.cm.tab10.colors
     series = plot_series(ladder, points, records)
     point_keys = [(p["angle_deg"], p["velocity_m_s"]) for p in points]
-    for tier, p, pts in series:
+    for tier, p, q, pts in series:
         colour = colours[point_keys.index((p["angle_deg"], p["velocity_m_s"])) % len(colours)]
-        style = "-" if p["error_basis"] == "erosion_rate" else "--"
+        style = "-" if q == "erosion_rate" else "--"
         t, e = zip(*pts)
         ax.plot(t, e, linestyle=style, marker=MARKERS[tier], color=colour, ms=7)
     # Two legends' worth of entries: marker = tier, colour = point, line style = quantity.
@@ -402,11 +405,11 @@ def plot_speed_accuracy(path, ladder, points, records, machine):
         if any(s[1] is p for s in series):
             colour = colours[point_keys.index((p["angle_deg"], p["velocity_m_s"])) % len(colours)]
             ax.plot([], [], "-", color=colour, label=f"{p['angle_deg']:g}°, {p['velocity_m_s']:g} m/s")
-    bases = {s[1]["error_basis"] for s in series}
+    bases = {s[2] for s in series}
     if "erosion_rate" in bases:
         ax.plot([], [], "-", color="grey", label="error of the erosion rate")
     if "crater_depth" in bases:
-        ax.plot([], [], "--", color="grey", label="error of the crater depth (reference rate is 0)")
+        ax.plot([], [], "--", color="grey", label="error of the crater depth")
     if series:
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -416,7 +419,7 @@ def plot_speed_accuracy(path, ladder, points, records, machine):
                 transform=ax.transAxes, ha="center", wrap=True)
     ref = ladder["reference"]
     ax.set_xlabel("wall time per case (s)")
-    ax.set_ylabel("relative error against the reference\n(erosion rate; dashed: crater depth where the reference rate is 0)")
+    ax.set_ylabel("relative error against the reference\n(solid: erosion rate; dashed: crater depth)")
     ax.grid(alpha=0.3, which="both")
     ax.set_title(f"{ladder['name']}: speed against accuracy, reference {rung_label(ref['tier'], ref['spacing_m'])}"
                  f" (not plotted)\n{machine}", fontsize=9)
