@@ -262,6 +262,11 @@ def why_no_window(series, key):
     return reason + (f" ({', '.join(others)})" if others else "")
 
 
+# Half the formal order (at least 1 for these spacing-limited craters and failure fronts): below it the
+# differences shrink too slowly for the three rungs to be in the asymptotic range.
+MIN_ORDER = 0.5
+
+
 def observed_order(series, key):
     """Observed order p and the Richardson value from the three finest successive ok rungs (ratio 2)."""
     window = successive_ok(series, key)
@@ -284,6 +289,10 @@ def observed_order(series, key):
     p = math.log(abs(f3 - f2) / abs(f2 - f1)) / math.log(2)
     if p <= 0:
         return {"available": False, "p": p, "reason": f"differences do not shrink (p = {p:.3g} <= 0)", **used}
+    if p < MIN_ORDER:
+        return {"available": False, "p": p, "reason": f"below {MIN_ORDER:g}: the rungs are not in the "
+                f"asymptotic range, and the extrapolation, 1/(2^p - 1) = {1 / (2 ** p - 1):.3g} times the last "
+                "difference, would mean nothing", **used}
     return {"available": True, "p": p, "extrapolated": f1 + (f1 - f2) / (2 ** p - 1), **used}
 
 
