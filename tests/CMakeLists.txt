@@ -12,6 +12,7 @@ add_executable(erosion_tests
   unit/test_nonlocal_damage.cpp
   unit/test_fe.cpp
   unit/test_coupling.cpp
+  unit/test_case_outputs.cpp
 )
 target_link_libraries(erosion_tests PRIVATE erosion_sweeps Catch2::Catch2)
 target_compile_definitions(erosion_tests PRIVATE EROSION_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -38,11 +38,17 @@ double crater_depth(const TargetView& v) {
   const int nx = std::max(1, static_cast<int>(std::ceil((v.x_hi - v.x_lo) / s)));
   const int ny = std::max(1, static_cast<int>(std::ceil(2.0 * v.y_hi / s)));
   std::vector<double> top(static_cast<std::size_t>(nx) * ny, kEmpty);
-  for_each_surface_candidate(v, [&](double x, double y, double z) {
+  auto add = [&](double x, double y, double z) {
     const int i = static_cast<int>(std::floor((x - v.x_lo) / s)), j = static_cast<int>(std::floor((y - y_lo) / s));
     if (i < 0 || i >= nx || j < 0 || j >= ny) return;
     double& t = top[static_cast<std::size_t>(j) * nx + i];
     t = std::max(t, z);
+  };
+  // A half model fills the bins at y < 0 with its mirror image: left empty, the bins next to the plane
+  // would be judged by one side's neighbours only and read a groove along the plane too deep.
+  for_each_surface_candidate(v, [&](double x, double y, double z) {
+    add(x, y, z);
+    if (v.mirrored) add(x, -y, z);
   });
   // The surface over a bin is the highest point of it and its 8 neighbours:
   // a column whose top was sheared into the next bin must not read as a pit.

@@ -19,6 +19,7 @@ struct TargetView {
   double spacing = 0;                                   // fine spacing: profile bin and column width
   double x_lo = 0, x_hi = 0;                            // range searched along x
   double y_hi = 0;                                      // and across: |y| < y_hi
+  bool mirrored = false;  // half model: the target holds y >= 0 only, mirrored in the plane y = 0
 };
 
 // Deepest point of the current surface below z = 0 (0 if none), the surface

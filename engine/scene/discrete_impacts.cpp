@@ -160,6 +160,7 @@ CaseResult run_discrete_impacts(const CaseSpec& spec, Observer& observer) {
     v.x_lo = -plan.zone_half_width_x_m - 4 * s;
     v.x_hi = plan.zone_half_width_x_m + 4 * s;
     v.y_hi = plan.zone_half_width_y_m + 4 * s;
+    v.mirrored = half;
     return v;
   };
   const double R = spec.erodent.radius_m(), V = spec.velocity_m_s;
