@@ -5,6 +5,7 @@ add_library(erosion_engine
   materials/material_model.cpp
   materials/material_path.cpp
   sph/particles.cpp
+  sph/fragments.cpp
   sph/lattice.cpp
   sph/neighbour_list.cpp
   sph/nonlocal_damage.cpp

@@ -25,7 +25,8 @@ struct ImpactResult {
   double crater_length_m = kNotComputed;
   double displaced_volume_m3 = kNotComputed;
   double max_indentation_m = kNotComputed;  // deepest sphere bottom below the original surface
-  double mass_loss_kg = 0;                  // target mass removed by this impact
+  double mass_loss_kg = 0;                  // target mass failed (eroded) by this impact
+  double fragments = 0;                     // pieces of intact material off the target after it (discretised tiers)
   double offset_x_m = 0, offset_y_m = 0;    // aim point on the surface
 };
 
@@ -58,6 +59,7 @@ struct CaseResult {
   long long steps = 0;                           // integrator steps, all impacts
   // Discretised tiers only (NaN / empty otherwise).
   std::vector<double> cumulative_detached_mass_kg;  // intact material cut off from the target
+  double loss_quantum_kg = kNotComputed;           // the mass of one particle or element of the spacing (whole target)
   double energy_balance_error = kNotComputed;      // |sum - initial| / initial kinetic energy, worst over the run
   double energy_transfer_error = kNotComputed;     // (target's gain - spheres' loss) / spheres' loss, at the end
   double hourglass_energy_ratio = kNotComputed;    // FE hourglass dissipation at the end / peak FE internal energy

@@ -21,7 +21,9 @@ struct ErodentSpec {
   double mass_kg() const;
 };
 
-enum class ImpactPattern { same_point, footprint };
+// same_point: every sphere at the origin; footprint: uniform in a disc;
+// patch: uniform over a square patch (the steady-state measure).
+enum class ImpactPattern { same_point, footprint, patch };
 
 // How a material point fails once damage is on (materials/crack_band.hpp):
 //   jc          the reference study's: Johnson-Cook damage, removal at D = 1;
@@ -30,12 +32,22 @@ enum class ImpactPattern { same_point, footprint };
 enum class FailureModel { jc, crack_band };
 enum class Softening { linear, exponential };
 
+// A patch left at side 0 spans this many crater diameters of the ODE tier's
+// contact footprint (2 x its contact radius) on each side.
+constexpr double kPatchCraterDiameters = 3.0;
+
 struct ImpactSpec {
   int count = 5;
   ImpactPattern pattern = ImpactPattern::same_point;
   double footprint_radius_m = 0;  // footprint: offsets uniform in a disc of this radius
-  std::uint64_t seed = 1;
+  double patch_side_m = 0;        // patch: side of the square; 0: planned (kPatchCraterDiameters crater diameters)
+  std::uint64_t seed = 1;         // of this case (a replicate's own, derived by sweeps/)
+  bool random() const { return pattern != ImpactPattern::same_point; }
 };
+
+// The seed of replicate r (1-based) of a case whose spec gives `seed`:
+// replicate 1 keeps the seed, the others get well-separated streams.
+std::uint64_t replicate_seed(std::uint64_t seed, int replicate);
 
 // Single-particle ODE tier (rigid sphere ploughing a rigid-plastic half-space).
 struct OdeParams {

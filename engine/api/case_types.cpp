@@ -3,6 +3,7 @@
 
 #include "api/case_result.hpp"
 #include "api/case_spec.hpp"
+#include "core/splitmix.hpp"
 
 namespace erosion {
 
@@ -42,6 +43,14 @@ bool status_from_name(const std::string& name, CaseStatus& out) {
 double ErodentSpec::mass_kg() const {
   const double r = radius_m();
   return density_kg_m3 * 4.0 / 3.0 * M_PI * r * r * r;
+}
+
+std::uint64_t replicate_seed(std::uint64_t seed, int replicate) {
+  if (replicate <= 1) return seed;
+  // (seed, r) hashed through splitmix: seeds 1, 2, ... of a spec and
+  // replicates 2, 3, ... of each give unrelated streams.
+  std::uint64_t s = seed ^ (0xd1b54a32d192ed03ULL * static_cast<std::uint64_t>(replicate));
+  return splitmix64(s);
 }
 
 }  // namespace erosion

@@ -71,7 +71,11 @@ CaseResult run_case(const CaseSpec& spec, Observer& observer) {
     r.diagnostics = why;
   } else {
     double cumulative = 0;
-    for (const auto& [ox, oy] : impact_offsets(spec.impacts)) {
+    // The tier has no memory: the aim points are only recorded (a planned
+    // patch is sized as the discretised tiers size it).
+    const bool planned_patch = spec.impacts.pattern == ImpactPattern::patch && !(spec.impacts.patch_side_m > 0);
+    const double side = planned_patch ? plan_scene(spec).patch_side_m : 0.0;
+    for (const auto& [ox, oy] : impact_offsets(spec.impacts, side)) {
       if (observer.cancelled()) {
         r.status = CaseStatus::failed;
         r.diagnostics = "cancelled";

@@ -1,30 +1,33 @@
 #include "scene/impact_pattern.hpp"
 
 #include <cmath>
-#include <cstdint>
+#include <stdexcept>
+
+#include "core/splitmix.hpp"
 
 namespace erosion {
 
-namespace {
-// splitmix64: tiny, well-mixed, and identical on every compiler (unlike the
-// distributions of <random>).
-std::uint64_t splitmix64(std::uint64_t& s) {
-  std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-double unit(std::uint64_t& s) { return static_cast<double>(splitmix64(s) >> 11) * 0x1.0p-53; }
-}  // namespace
-
-std::vector<std::pair<double, double>> impact_offsets(const ImpactSpec& impacts) {
+std::vector<std::pair<double, double>> impact_offsets(const ImpactSpec& impacts, double patch_side_m) {
   std::vector<std::pair<double, double>> out(impacts.count, {0.0, 0.0});
-  if (impacts.pattern == ImpactPattern::same_point) return out;
   std::uint64_t state = impacts.seed;
-  for (auto& p : out) {
-    const double r = impacts.footprint_radius_m * std::sqrt(unit(state));
-    const double phi = 2.0 * M_PI * unit(state);
-    p = {r * std::cos(phi), r * std::sin(phi)};
+  switch (impacts.pattern) {
+    case ImpactPattern::same_point: break;
+    case ImpactPattern::footprint:
+      for (auto& p : out) {
+        const double r = impacts.footprint_radius_m * std::sqrt(unit_uniform(state));
+        const double phi = 2.0 * M_PI * unit_uniform(state);
+        p = {r * std::cos(phi), r * std::sin(phi)};
+      }
+      break;
+    case ImpactPattern::patch: {
+      const double side = impacts.patch_side_m > 0 ? impacts.patch_side_m : patch_side_m;
+      if (!(side > 0)) throw std::invalid_argument("impact_offsets: a patch needs its side");
+      for (auto& p : out) {
+        const double x = side * (unit_uniform(state) - 0.5);
+        p = {x, side * (unit_uniform(state) - 0.5)};
+      }
+      break;
+    }
   }
   return out;
 }

@@ -57,7 +57,7 @@ bool ImpactRun::plan_scene() {
     plan_.clearance_time_s = 2.0 * std::min(sp.block_half_width_m, sp.block_depth_m) / plan_.wave_speed_m_s;
     plan_.summary = "sph block as given";
   }
-  offsets_ = impact_offsets(spec_.impacts);
+  offsets_ = impact_offsets(spec_.impacts, plan_.patch_side_m);
   for (auto& o : offsets_) o.first += plan_.aim_shift_x_m;
   half_ = sp.half_model;
   for (const auto& o : offsets_)
@@ -125,6 +125,7 @@ void ImpactRun::start() {
   started_ = true;
   ExplicitLoop& loop = *model_.loop;
   loop.initialize();
+  r_.loss_quantum_kg = spec_.material.density_kg_m3 * model_.spacing * model_.spacing * model_.spacing * scale_;
   r_.scene = {plan_.zone_half_width_x_m, plan_.zone_half_width_y_m, plan_.zone_depth_m,
               plan_.block_half_width_m, plan_.block_depth_m, model_.spacing};
   const long long expected_steps = plan_.end_time_s > 0 ? static_cast<long long>(plan_.end_time_s / loop.dt()) : 0;
@@ -245,7 +246,20 @@ void ImpactRun::measure_impact() {
   im.crater_depth_m = crater_depth(view(on_target()));
   r_.impacts.push_back(im);
   r_.cumulative_mass_loss_kg.push_back(lost);
-  r_.cumulative_detached_mass_kg.push_back((model_.particles ? model_.particles->detached_mass() : 0.0) * scale_);
+  // Fragments: intact pieces off the target. They stay in the model: they
+  // interact with the target and with the next spheres (launch_sphere),
+  // are not damped by the settling, and a piece that bonds to the target
+  // again counts as target again; the note below says when that happened.
+  const sph::Clusters pieces = model_.particles ? model_.particles->clusters() : sph::Clusters{};
+  const double detached = pieces.fragment_mass * scale_;
+  if (!r_.cumulative_detached_mass_kg.empty() && detached < r_.cumulative_detached_mass_kg.back() - 0.5 * r_.loss_quantum_kg) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "impact %zu: %.3g ug of fragments bonded to the target again; ", impacts_done_ + 1,
+                  1e9 * (r_.cumulative_detached_mass_kg.back() - detached));
+    r_.diagnostics += buf;
+  }
+  r_.cumulative_detached_mass_kg.push_back(detached);
+  r_.impacts.back().fragments = pieces.fragments;
   b.active = false;  // out of contact for good; its energy stays in the ledger as it left
   ++impacts_done_;
   // Progress of a long case, one line per impact.

@@ -38,7 +38,14 @@ ScenePlan plan_scene(const CaseSpec& spec) {
   const double a = crater.max_contact_radius_m;
   plan.ode_contact_radius_m = a;
   plan.ode_crater_depth_m = crater.impact.crater_depth_m;
-  const double spread = spec.impacts.pattern == ImpactPattern::footprint ? spec.impacts.footprint_radius_m : 0.0;
+  // Aim points spread over a disc or a square patch: the zone reaches
+  // that far beyond one crater on each side.
+  double spread = 0.0;
+  if (spec.impacts.pattern == ImpactPattern::footprint) spread = spec.impacts.footprint_radius_m;
+  if (spec.impacts.pattern == ImpactPattern::patch) {
+    plan.patch_side_m = spec.impacts.patch_side_m > 0 ? spec.impacts.patch_side_m : kPatchCraterDiameters * 2.0 * a;
+    spread = 0.5 * plan.patch_side_m;
+  }
   // The lip, its pile-up and the damaged ring lie outside the contact radius:
   // one radius of margin, at least 3 spacings. (Half a radius let damage
   // reach the tied particles at 105 m/s in 4 of the 24 quick cases.)
@@ -74,7 +81,14 @@ ScenePlan plan_scene(const CaseSpec& spec) {
   // Impacts follow each other without free flight: the last starts after N-1 contacts.
   const double t_last = (spec.impacts.count - 1) * plan.contact_time_s;
   plan.end_time_s = std::max(sp.end_time_factor * t_last, t_last + plan.contact_time_s);
-  const double guard = fp.clearance == WaveClearance::run ? plan.end_time_s : plan.contact_time_s;
+  // A patch of many impacts settles the target after each (the damping takes
+  // out what the faces reflect), so its block is sized for one impact's run,
+  // not for the sum of them all.
+  const double one_run = sp.end_time_factor * plan.contact_time_s;
+  const bool per_impact = spec.impacts.pattern == ImpactPattern::patch && sp.settle;
+  const double guard = fp.clearance == WaveClearance::contact ? plan.contact_time_s
+                       : per_impact                           ? one_run
+                                                              : plan.end_time_s;
   const double reach = 0.5 * plan.wave_speed_m_s * guard;
   const double zone_extent = std::max(plan.zone_half_width_x_m, plan.zone_half_width_y_m);
   plan.block_half_width_m = sp.block_half_width_m > 0 ? sp.block_half_width_m : std::max(reach, zone_extent + 8.0 * s);
@@ -93,6 +107,11 @@ ScenePlan plan_scene(const CaseSpec& spec) {
                                                      : "no reflection within a contact",
                 1e6 * plan.contact_time_s, 1e6 * plan.end_time_s, 1e6 * plan.clearance_time_s);
   plan.summary = buf;
+  if (spec.impacts.pattern == ImpactPattern::patch) {
+    std::snprintf(buf, sizeof buf, "; patch %.0f um square (%s), %d impacts", 1e6 * plan.patch_side_m,
+                  spec.impacts.patch_side_m > 0 ? "given" : "3 ODE crater diameters", spec.impacts.count);
+    plan.summary += buf;
+  }
   return plan;
 }
 

@@ -24,6 +24,7 @@ struct ScenePlan {
   double wave_speed_m_s = 0;         // elastic P-wave speed of the target
   double ode_contact_radius_m = 0;   // the ODE estimate the zone is sized from
   double ode_crater_depth_m = 0;
+  double patch_side_m = 0;           // patch pattern: the side of the square of aim points (given or planned)
   std::string summary;               // one line: what was sized and why
 };
 

@@ -529,47 +529,14 @@ double SphBody::failed_mass() const {
   return m;
 }
 
-std::vector<std::uint8_t> SphBody::attached() const {
-  // Union-find over bonds shorter than 1.5 spacings between intact particles;
-  // the largest cluster is the target.
-  const std::size_t n = p_.n_real;
-  std::vector<std::int32_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](std::int32_t a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
-  const double bond2 = 2.25 * opt_.spacing * opt_.spacing;
-  const std::int32_t* nb = list_.index();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p_.mat.failed[i]) continue;
-    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
-      const std::int32_t j = nb[k];
-      if (static_cast<std::size_t>(j) >= n || p_.mat.failed[j]) continue;
-      const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], dz = p_.z[j] - p_.z[i];
-      if (dx * dx + dy * dy + dz * dz >= bond2) continue;
-      const std::int32_t a = find(static_cast<std::int32_t>(i)), b = find(j);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-  std::vector<double> mass(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    if (!p_.mat.failed[i]) mass[find(static_cast<std::int32_t>(i))] += p_.mass[i];
-  const std::int32_t target =
-      n ? static_cast<std::int32_t>(std::max_element(mass.begin(), mass.end()) - mass.begin()) : 0;
-  std::vector<std::uint8_t> out(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    out[i] = !p_.mat.failed[i] && find(static_cast<std::int32_t>(i)) == target;
-  return out;
+Clusters SphBody::clusters() const {
+  return find_clusters(p_.x.data(), p_.y.data(), p_.z.data(), p_.mass.data(), p_.mat.failed.data(), p_.n_real, list_,
+                       1.5 * opt_.spacing);
 }
 
-double SphBody::detached_mass() const {
-  const std::vector<std::uint8_t> on_target = attached();
-  double m = 0;
-  for (std::size_t i = 0; i < p_.n_real; ++i)
-    if (!p_.mat.failed[i] && !on_target[i]) m += p_.mass[i];
-  return m;
-}
+std::vector<std::uint8_t> SphBody::attached() const { return clusters().on_target; }
+
+double SphBody::detached_mass() const { return clusters().fragment_mass; }
 
 void SphBody::momentum(double out[3]) const {
   out[0] = out[1] = out[2] = 0;

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "materials/material_model.hpp"
+#include "sph/fragments.hpp"
 #include "sph/neighbour_list.hpp"
 #include "sph/nonlocal_damage.hpp"
 #include "sph/pair_sums.hpp"
@@ -102,6 +103,7 @@ class SphBody {
   // Per real particle: 1 if intact and connected (bonds shorter than 1.5
   // spacings) to the largest intact cluster, the target.
   std::vector<std::uint8_t> attached() const;
+  Clusters clusters() const;  // the target and its fragments (sph/fragments.hpp)
   // Intact mass not connected to the target.
   double detached_mass() const;
   // "; first at particle i (...)" for the first particle whose state is not finite, else "".
