@@ -33,6 +33,7 @@ add_library(erosion_sweeps
   h5_util.cpp
   case_store.cpp
   stats.cpp
+  steady_state.cpp
   reduce.cpp
   results_writer.cpp
   run_sweep.cpp

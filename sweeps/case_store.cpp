@@ -72,6 +72,7 @@ void write_case_attributes(H5::Group& g, const SweepCase& c, const CaseResult& r
   write_attr(g, "crater_volume_m3", r.crater_volume_m3);
   write_attr(g, "plastic_volume_m3", r.plastic_volume_m3);
   write_attr(g, "impacting_mass_per_impact_kg", r.impacting_mass_per_impact_kg);
+  write_attr(g, "loss_quantum_kg", r.loss_quantum_kg);
   write_attr(g, "energy_balance_error", r.energy_balance_error);
   write_attr(g, "energy_transfer_error", r.energy_transfer_error);
   write_attr(g, "hourglass_energy_ratio", r.hourglass_energy_ratio);
@@ -118,6 +119,7 @@ void write_case_datasets(H5::Group& g, const CaseResult& r) {
   write_vector(im, "displaced_volume_m3", per_impact(r, [](auto& i) { return i.displaced_volume_m3; }), "m^3");
   write_vector(im, "max_indentation_m", per_impact(r, [](auto& i) { return i.max_indentation_m; }), "m");
   write_vector(im, "mass_loss_mg", per_impact(r, [](auto& i) { return i.mass_loss_kg * 1e6; }), "mg");
+  write_vector(im, "fragments", per_impact(r, [](auto& i) { return i.fragments; }), "count (intact pieces off the target after the impact)");
   write_vector(im, "offset_x_m", per_impact(r, [](auto& i) { return i.offset_x_m; }), "m");
   write_vector(im, "offset_y_m", per_impact(r, [](auto& i) { return i.offset_y_m; }), "m");
 }
@@ -187,6 +189,7 @@ std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase
     r.crater_volume_m3 = optional("crater_volume_m3");
     r.plastic_volume_m3 = optional("plastic_volume_m3");
     r.impacting_mass_per_impact_kg = read_attr_double(g, "impacting_mass_per_impact_kg");
+    r.loss_quantum_kg = optional("loss_quantum_kg");
     r.energy_balance_error = read_attr_double(g, "energy_balance_error");
     r.energy_transfer_error = read_attr_double(g, "energy_transfer_error");
     r.hourglass_energy_ratio = read_attr_double(g, "hourglass_energy_ratio");
@@ -213,6 +216,7 @@ std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase
                vol = read_vector(im, "displaced_volume_m3"), loss = read_vector(im, "mass_loss_mg"),
                ox = read_vector(im, "offset_x_m"), oy = read_vector(im, "offset_y_m"),
                indent = read_vector(im, "max_indentation_m");
+    const auto frag = im.nameExists("fragments") ? read_vector(im, "fragments") : std::vector<double>{};
     for (std::size_t i = 0; i < dur.size(); ++i) {
       ImpactResult x;
       x.contact_start_s = i < start.size() ? start[i] : kNotComputed;
@@ -227,6 +231,7 @@ std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase
       x.offset_x_m = ox[i];
       x.offset_y_m = oy[i];
       x.max_indentation_m = indent[i];
+      x.fragments = i < frag.size() ? frag[i] : 0.0;
       r.impacts.push_back(x);
     }
     return s;

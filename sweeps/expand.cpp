@@ -34,7 +34,7 @@ std::string milli_label(long long milli, int int_digits) {
   return out;
 }
 
-json canonical_case(const SweepSpec& s, long long angle_milli, long long velocity_milli) {
+json canonical_case(const SweepSpec& s, long long angle_milli, long long velocity_milli, int replicate) {
   json model = {{"tier", tier_name(s.model.tier)}};
   if (s.model.tier == Tier::ode)
     model["params"] = {{"constraint_factor", s.model.ode.constraint_factor},
@@ -77,12 +77,16 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
         model["params"]["scene_rules"] = "scene-plan/4";
     }
   }
-  json impacts = {{"count", s.impacts.count},
-                  {"pattern", s.impacts.pattern == ImpactPattern::same_point ? "same-point" : "footprint"}};
-  if (s.impacts.pattern == ImpactPattern::footprint) {
-    impacts["footprint_radius_m"] = s.impacts.footprint_radius_m;
-    impacts["seed"] = s.impacts.seed;
+  const char* pattern = s.impacts.pattern == ImpactPattern::same_point  ? "same-point"
+                        : s.impacts.pattern == ImpactPattern::footprint ? "footprint"
+                                                                        : "patch";
+  json impacts = {{"count", s.impacts.count}, {"pattern", pattern}};
+  if (s.impacts.pattern == ImpactPattern::footprint) impacts["footprint_radius_m"] = s.impacts.footprint_radius_m;
+  if (s.impacts.pattern == ImpactPattern::patch) {
+    impacts["patch_side_m"] = s.impacts.patch_side_m;  // 0: planned
+    impacts["patch_rules"] = "3 ODE crater diameters/1";
   }
+  if (s.impacts.random()) impacts["seed"] = replicate_seed(s.impacts.seed, replicate);
   json material = material_to_json(s.material);
   for (const char* k : {"name", "description", "source"}) material.erase(k);  // words do not change results
   if (material.contains("erosion_constants"))
@@ -102,21 +106,25 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
 std::vector<SweepCase> expand_sweep(const SweepSpec& s) {
   std::vector<SweepCase> out;
   for (long long a : s.angles_milli_deg)
-    for (long long v : s.velocities_milli_m_s) {
-      SweepCase c;
-      c.angle_milli_deg = a;
-      c.velocity_milli_m_s = v;
-      c.canonical = canonical_case(s, a, v);
-      c.param_hash = hash_hex(c.canonical.dump());  // keys sorted: canonical text
-      c.spec.id = "a" + milli_label(a, 1) + "_v" + milli_label(v, 3) + "-" + c.param_hash.substr(0, 8);
-      c.spec.angle_deg = a / 1000.0;
-      c.spec.velocity_m_s = v / 1000.0;
-      c.spec.material = s.material;
-      c.spec.erodent = s.erodent;
-      c.spec.impacts = s.impacts;
-      c.spec.model = s.model;
-      out.push_back(std::move(c));
-    }
+    for (long long v : s.velocities_milli_m_s)
+      for (int r = 1; r <= s.replicates; ++r) {
+        SweepCase c;
+        c.angle_milli_deg = a;
+        c.velocity_milli_m_s = v;
+        c.replicate = r;
+        c.canonical = canonical_case(s, a, v, r);
+        c.param_hash = hash_hex(c.canonical.dump());  // keys sorted: canonical text
+        const std::string rep = s.replicates > 1 ? "_r" + std::to_string(r) : "";
+        c.spec.id = "a" + milli_label(a, 1) + "_v" + milli_label(v, 3) + rep + "-" + c.param_hash.substr(0, 8);
+        c.spec.angle_deg = a / 1000.0;
+        c.spec.velocity_m_s = v / 1000.0;
+        c.spec.material = s.material;
+        c.spec.erodent = s.erodent;
+        c.spec.impacts = s.impacts;
+        c.spec.impacts.seed = replicate_seed(s.impacts.seed, r);
+        c.spec.model = s.model;
+        out.push_back(std::move(c));
+      }
   return out;
 }
 

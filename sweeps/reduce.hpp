@@ -8,11 +8,20 @@
 #include <vector>
 
 #include "api/case_result.hpp"
+#include "sweeps/steady_state.hpp"
+#include "sweeps/sweep_spec.hpp"
 
 namespace erosion {
 
+// Cumulative removed mass after each impact [mg]: failed (eroded) mass, plus
+// the intact fragments off the target unless the spec chose "failed".
+std::vector<double> removed_mass_mg(const CaseResult& r, RemovedMass measure = RemovedMass::failed_and_detached);
+
 // NaN unless the case is ok and has >= 2 impacts.
-double erosion_rate_mg_per_g(const CaseResult& r);
+double erosion_rate_mg_per_g(const CaseResult& r, RemovedMass measure = RemovedMass::failed_and_detached);
+
+// Empty unless the case is ok and has >= kMinSteadyImpacts impacts.
+std::optional<SteadyState> case_steady_state(const CaseResult& r, RemovedMass measure);
 
 // Warnings a case carries into its status line and summary.json: today one,
 // FE hourglass dissipation above kHourglassWarnRatio of the FE internal energy.
@@ -31,7 +40,18 @@ struct LeftOut {
   int zero_rate = 0;       // rate 0: no mass lost (ln 0 undefined)
   int not_computed = 0;    // no rate: the case failed or went unstable (NaN)
   int alone_at_angle = 0;  // pooled fit only: the one positive rate of its angle (no within-angle slope)
-  int total() const { return zero_rate + not_computed + alone_at_angle; }
+  int unresolved = 0;      // steady rates: one particle is more than 5 % of the loss per impact
+  int not_steady = 0;      // steady rates: the rate was still moving
+  int total() const { return zero_rate + not_computed + alone_at_angle + unresolved + not_steady; }
+};
+
+// One rate of a fit: a grid point's, or one replicate's of it.
+enum class Usable { yes, zero_rate, not_computed, unresolved, not_steady };
+Usable usable_rate(double e);  // yes, zero_rate or not_computed
+struct RateSample {
+  std::size_t angle_index = 0;
+  double velocity_m_s = 0, rate_mg_per_g = 0;
+  Usable use = Usable::yes;
 };
 
 struct AnglePrefactor {
@@ -55,6 +75,9 @@ struct ExponentFit {
 // Log-log fit over the velocities with a positive rate; needs >= 2 points.
 std::optional<ExponentFit> fit_exponent(const std::vector<double>& v, const std::vector<double>& e);
 std::vector<ExponentFit> fit_table(const RateTable& t);  // per angle, then the pooled fit (last)
+// The same over samples, several per grid point allowed (replicates: their
+// scatter enters the residual and so the interval).
+std::vector<ExponentFit> fit_samples(const std::vector<double>& angles_deg, const std::vector<RateSample>& samples);
 // Pooled fit: one common N, one prefactor per angle (within-angle regression).
 std::optional<ExponentFit> fit_pooled(const RateTable& t);
 

@@ -79,7 +79,29 @@ std::string left_out_text(const json& f) {
   add("zero_rate", "zero");
   add("not_computed", "not computed");
   add("alone_at_angle", "alone at angle");
+  add("unresolved", "unresolved");
+  add("not_steady", "not steady");
   return t.empty() ? "none" : t;
+}
+
+// The steady-state table (md): rate [low, high] (replicates; statuses) per cell.
+std::string steady_block(const json& t) {
+  std::ostringstream o;
+  o << "\nSteady-state erosion rate (mg/g): mean over replicates [95 % t interval] (replicates: statuses)\n\n"
+    << "| angle (deg) |";
+  for (const auto& v : t["velocities_m_s"]) o << " " << cell(v, "%g") << " m/s |";
+  o << "\n|---|";
+  for (std::size_t i = 0; i < t["velocities_m_s"].size(); ++i) o << "---|";
+  o << "\n";
+  for (std::size_t i = 0; i < t["angles_deg"].size(); ++i) {
+    o << "| " << cell(t["angles_deg"][i], "%g") << " |";
+    for (std::size_t j = 0; j < t["velocities_m_s"].size(); ++j)
+      o << " " << cell(t["rate_mg_per_g"][i][j]) << " [" << cell(t["ci95_low"][i][j], "%.3g") << ", "
+        << cell(t["ci95_high"][i][j], "%.3g") << "] (" << t["status"][i][j].get<std::string>() << ") |";
+    o << "\n";
+  }
+  o << "\nRule: " << t["rule"].get<std::string>() << ".\n";
+  return o.str();
 }
 
 }  // namespace
@@ -95,9 +117,11 @@ std::string format_table(const json& s, const std::string& format) {
                                 "Erosion rate (mg/g), tier " + s["tier"].get<std::string>() + " — " +
                                     s["mass_loss_measure"].get<std::string>(),
                                 format);
-  if (format == "md")
+  if (format == "md") {
+    if (s.contains("steady_state") && !s["steady_state"].is_null()) out += steady_block(s["steady_state"]);
     for (auto it = s["comparison"].begin(); it != s["comparison"].end(); ++it)
       out += table_block((*it)["erosion_rate_table"], "Erosion rate (mg/g), " + it.key() + " (closed form)", format);
+  }
   return out;
 }
 
@@ -134,6 +158,12 @@ std::string format_fits(const json& s) {
   };
   block(s["velocity_exponent"], s["erosion_rate_table"],
         "Velocity exponent N (E = k V^N, V in m/s), tier " + s["tier"].get<std::string>());
+  if (s.contains("steady_state") && !s["steady_state"].is_null()) {
+    const json& t = s["steady_state"];
+    json table = {{"angles_deg", t["angles_deg"]}};
+    block(t["velocity_exponent"], table,
+          "Velocity exponent N of the steady-state rates, through every steady replicate rate");
+  }
   for (auto it = s["comparison"].begin(); it != s["comparison"].end(); ++it)
     block((*it)["velocity_exponent"], (*it)["erosion_rate_table"], "Velocity exponent N, " + it.key() + " (closed form)");
   return o.str();

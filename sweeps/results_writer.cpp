@@ -21,16 +21,44 @@ namespace {
 // JSON has no NaN: write null for what was not computed.
 json num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
-const char* mass_loss_measure(Tier t) {
+std::string mass_loss_measure(Tier t, RemovedMass removed) {
+  const char* fragments = removed == RemovedMass::failed_and_detached
+                              ? " + intact fragments cut off from the target (bonds of 1.5 spacings)"
+                              : " (fragments not counted: rate.removed_mass \"failed\")";
   switch (t) {
     case Tier::finnie: return "Finnie (1960) micro-cutting volume x target density";
     case Tier::bitter: return "Bitter (1963) deformation + cutting volume x target density";
     case Tier::ode: return "Hutchings (1981) critical-strain removal of the ODE tier's displaced volume";
-    case Tier::sph: return "failed mass (Johnson-Cook damage D >= 1) of the SPH target";
-    case Tier::fe: return "mass of the hex8 elements eroded at Johnson-Cook damage D >= 1";
-    case Tier::sph_fe: return "failed SPH mass + eroded hex8 element mass (Johnson-Cook damage D >= 1)";
+    case Tier::sph: return std::string("failed mass (damage D >= 1) of the SPH target") + fragments;
+    case Tier::fe: return "mass of the hex8 elements eroded at damage D >= 1";
+    case Tier::sph_fe: return std::string("failed SPH mass + eroded hex8 element mass (damage D >= 1)") + fragments;
   }
   return "";
+}
+
+// The rule of the steady-state measure, as summary.json states it.
+const char* kSteadyRule =
+    "incubation: join of a continuous two-segment least-squares fit of the cumulative removed mass against the "
+    "impact count (Hudson 1966); rate: mean removed mass per impact after the join over the erodent mass of one "
+    "impact, 95 % interval from up to 10 batch means (Schmeiser 1982, t on batches - 1 dof); status: unresolved if "
+    "one particle is more than 5 % of the steady loss per impact, not steady if the last third's mean loss per "
+    "impact differs from the middle third's beyond the 95 % Welch bound; replicates: mean with a t interval on "
+    "replicates - 1 dof; N: least squares of ln E over ln V through every steady replicate rate (their scatter "
+    "enters the residual), unresolved / not steady / zero rates left out and counted";
+
+json steady_json(const SteadyState& s) {
+  return {{"incubation_impacts", s.incubation_impacts},
+          {"incubation_erodent_g", s.incubation_erodent_g},
+          {"rate_mg_per_g", s.rate_mg_per_g},
+          {"ci95_low", num(s.ci95_low)},
+          {"ci95_high", num(s.ci95_high)},
+          {"batches", s.batches},
+          {"batch_size", s.batch_size},
+          {"middle_third_mg_per_g", s.middle_third_mg_per_g},
+          {"last_third_mg_per_g", s.last_third_mg_per_g},
+          {"thirds_difference_bound_mg_per_g", s.thirds_difference_bound_mg_per_g},
+          {"status", steady_status_name(s.status)},
+          {"reason", s.reason.empty() ? json(nullptr) : json(s.reason)}};
 }
 
 // Where a profile lives: the case file and its two datasets (null if the tier has none).
@@ -84,8 +112,8 @@ void write_table_h5(H5::Group& g, const RateTable& t, const std::vector<Exponent
 }
 
 json left_out_json(const LeftOut& l) {
-  return {{"zero_rate", l.zero_rate}, {"not_computed", l.not_computed}, {"alone_at_angle", l.alone_at_angle},
-          {"total", l.total()}};
+  return {{"zero_rate", l.zero_rate},   {"not_computed", l.not_computed}, {"alone_at_angle", l.alone_at_angle},
+          {"unresolved", l.unresolved}, {"not_steady", l.not_steady},     {"total", l.total()}};
 }
 
 void fsync_file(const fs::path& p, bool directory) {
@@ -141,27 +169,139 @@ json fits_json(const std::vector<ExponentFit>& fits) {
   return out;
 }
 
-RateTable build_table(const SweepSpec& spec, const std::vector<SweepCase>& cases,
-                      const std::vector<double>& rates) {
-  RateTable t;
+// Grid point of each case (index into the table's values).
+std::vector<std::size_t> grid_index(const SweepSpec& spec, const std::vector<SweepCase>& cases, RateTable& t) {
   std::map<long long, std::size_t> ai, vi;
+  t.angles_deg.clear();
+  t.velocities_m_s.clear();
   for (long long a : spec.angles_milli_deg) { ai[a] = t.angles_deg.size(); t.angles_deg.push_back(a / 1000.0); }
   for (long long v : spec.velocities_milli_m_s) { vi[v] = t.velocities_m_s.size(); t.velocities_m_s.push_back(v / 1000.0); }
   t.values.assign(t.angles_deg.size() * t.velocities_m_s.size(), NAN);
-  for (std::size_t i = 0; i < cases.size(); ++i)
-    t.values[ai[cases[i].angle_milli_deg] * t.velocities_m_s.size() + vi[cases[i].velocity_milli_m_s]] = rates[i];
+  std::vector<std::size_t> at;
+  for (const auto& c : cases) at.push_back(ai[c.angle_milli_deg] * t.velocities_m_s.size() + vi[c.velocity_milli_m_s]);
+  return at;
+}
+
+// The table of a rate per case: the mean over a grid point's replicates
+// (NaN if any of them has no rate: the case list says why).
+RateTable build_table(const SweepSpec& spec, const std::vector<SweepCase>& cases,
+                      const std::vector<double>& rates) {
+  RateTable t;
+  const std::vector<std::size_t> at = grid_index(spec, cases, t);
+  std::vector<double> sum(t.values.size(), 0.0);
+  std::vector<int> count(t.values.size(), 0);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    sum[at[i]] += rates[i];
+    ++count[at[i]];
+  }
+  for (std::size_t k = 0; k < t.values.size(); ++k)
+    if (count[k] > 0) t.values[k] = sum[k] / count[k];  // a NaN among them stays NaN
   return t;
+}
+
+// Every case's rate as a sample of its grid point (replicates stay apart).
+std::vector<RateSample> case_samples(const SweepSpec& spec, const std::vector<SweepCase>& cases,
+                                     const std::vector<double>& rates, const std::vector<Usable>& use) {
+  std::map<long long, std::size_t> ai;
+  for (long long a : spec.angles_milli_deg) ai.emplace(a, ai.size());
+  std::vector<RateSample> out;
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    out.push_back({ai[cases[i].angle_milli_deg], cases[i].spec.velocity_m_s, rates[i], use[i]});
+  return out;
+}
+
+json rows_json(const RateTable& t, const std::vector<json>& cells) {
+  json rows = json::array();
+  for (std::size_t ia = 0; ia < t.angles_deg.size(); ++ia) {
+    json row = json::array();
+    for (std::size_t iv = 0; iv < t.velocities_m_s.size(); ++iv) row.push_back(cells[ia * t.velocities_m_s.size() + iv]);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The steady-state table: per grid point the mean over replicates with its
+// interval, the replicates' statuses and incubation; N from every steady replicate.
+struct SteadyTable {
+  RateTable mean, low, high, incubation_impacts, incubation_g;
+  std::vector<int> replicates;
+  std::vector<std::string> status;
+  std::vector<ExponentFit> fits;
+};
+
+SteadyTable build_steady_table(const SweepSpec& spec, const std::vector<SweepCase>& cases,
+                               const std::vector<std::optional<SteadyState>>& steady) {
+  SteadyTable st;
+  const std::vector<std::size_t> at = grid_index(spec, cases, st.mean);
+  st.low = st.high = st.incubation_impacts = st.incubation_g = st.mean;
+  const std::size_t cells = st.mean.values.size();
+  std::vector<std::vector<double>> rates(cells), inc(cells), inc_g(cells);
+  std::vector<std::map<std::string, int>> statuses(cells);
+  std::vector<double> case_rate(cases.size(), NAN);
+  std::vector<Usable> use(cases.size(), Usable::not_computed);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (!steady[i]) {
+      ++statuses[at[i]]["no measure"];
+      continue;
+    }
+    const SteadyState& s = *steady[i];
+    rates[at[i]].push_back(s.rate_mg_per_g);
+    inc[at[i]].push_back(s.incubation_impacts);
+    inc_g[at[i]].push_back(s.incubation_erodent_g);
+    ++statuses[at[i]][steady_status_name(s.status)];
+    case_rate[i] = s.rate_mg_per_g;
+    use[i] = s.status == SteadyStatus::unresolved   ? Usable::unresolved
+             : s.status == SteadyStatus::not_steady ? Usable::not_steady
+                                                    : usable_rate(s.rate_mg_per_g);
+  }
+  st.replicates.assign(cells, 0);
+  st.status.assign(cells, "");
+  for (std::size_t k = 0; k < cells; ++k) {
+    const ReplicateMean m = replicate_mean(rates[k]);
+    st.mean.values[k] = m.mean;
+    st.low.values[k] = m.ci95_low;
+    st.high.values[k] = m.ci95_high;
+    st.incubation_impacts.values[k] = replicate_mean(inc[k]).mean;
+    st.incubation_g.values[k] = replicate_mean(inc_g[k]).mean;
+    st.replicates[k] = m.replicates;
+    for (const auto& [name, n] : statuses[k])
+      st.status[k] += (st.status[k].empty() ? "" : ", ") + std::to_string(n) + " " + name;
+  }
+  st.fits = fit_samples(st.mean.angles_deg, case_samples(spec, cases, case_rate, use));
+  return st;
+}
+
+json steady_table_json(const SteadyTable& st) {
+  auto cells = [](const RateTable& t) {
+    std::vector<json> c;
+    for (double x : t.values) c.push_back(num(x));
+    return c;
+  };
+  std::vector<json> reps(st.replicates.begin(), st.replicates.end()), status(st.status.begin(), st.status.end());
+  return {{"rule", kSteadyRule},
+          {"angles_deg", st.mean.angles_deg},
+          {"velocities_m_s", st.mean.velocities_m_s},
+          {"rate_mg_per_g", rows_json(st.mean, cells(st.mean))},
+          {"ci95_low", rows_json(st.mean, cells(st.low))},
+          {"ci95_high", rows_json(st.mean, cells(st.high))},
+          {"replicates", rows_json(st.mean, reps)},
+          {"status", rows_json(st.mean, status)},
+          {"incubation_impacts", rows_json(st.mean, cells(st.incubation_impacts))},
+          {"incubation_erodent_g", rows_json(st.mean, cells(st.incubation_g))},
+          {"velocity_exponent", fits_json(st.fits)}};
 }
 
 json write_results(const std::string& dir, const SweepSpec& spec, const std::vector<SweepCase>& cases,
                    const std::vector<StoredCase>& stored, const std::string& code_version) {
   std::vector<double> rates;
+  std::vector<std::optional<SteadyState>> steady(cases.size());
   json jcases = json::array();
   int ok = 0, failed = 0, unstable = 0, warned = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const CaseResult& r = stored[i].result;
-    const double rate = erosion_rate_mg_per_g(r);
+    const double rate = erosion_rate_mg_per_g(r, spec.rate.removed);
     rates.push_back(rate);
+    if (spec.rate.steady_state) steady[i] = case_steady_state(r, spec.rate.removed);
     (r.status == CaseStatus::ok ? ok : r.status == CaseStatus::failed ? failed : unstable)++;
     const std::vector<std::string> warnings = case_warnings(r);
     if (!warnings.empty()) ++warned;
@@ -177,14 +317,20 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
                          {"crater_depth_m", num(im.crater_depth_m)},
                          {"crater_length_m", num(im.crater_length_m)},
                          {"max_indentation_m", num(im.max_indentation_m)},
-                         {"mass_loss_mg", im.mass_loss_kg * 1e6}});
+                         {"mass_loss_mg", im.mass_loss_kg * 1e6},
+                         {"fragments", im.fragments}});
     jcases.push_back({{"id", cases[i].spec.id},
                       {"param_hash", cases[i].param_hash},
                       {"angle_deg", cases[i].spec.angle_deg},
                       {"velocity_m_s", cases[i].spec.velocity_m_s},
                       {"tier", tier_name(cases[i].spec.model.tier)},
                       {"status", status_name(r.status)},
+                      {"replicate", cases[i].replicate},
+                      {"seed", cases[i].spec.impacts.random() ? json(cases[i].spec.impacts.seed) : json(nullptr)},
                       {"erosion_rate_mg_per_g", num(rate)},
+                      {"removed_mass_mg", removed_mass_mg(r, spec.rate.removed)},
+                      {"loss_quantum_mg", num(r.loss_quantum_kg * 1e6)},
+                      {"steady_state", steady[i] ? steady_json(*steady[i]) : json(nullptr)},
                       {"cumulative_mass_loss_mg", loss},
                       {"impacting_mass_per_impact_g", r.impacting_mass_per_impact_kg * 1e3},
                       {"crater_depth_m", num(r.crater_depth_m)},
@@ -214,7 +360,11 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
                       {"case_file", "cases/" + cases[i].spec.id + ".h5"}});
   }
   const RateTable table = build_table(spec, cases, rates);
-  const std::vector<ExponentFit> fits = fit_table(table);
+  std::vector<Usable> use;
+  for (double e : rates) use.push_back(usable_rate(e));
+  const std::vector<ExponentFit> fits = fit_samples(table.angles_deg, case_samples(spec, cases, rates, use));
+  std::optional<SteadyTable> steady_table;
+  if (spec.rate.steady_state) steady_table = build_steady_table(spec, cases, steady);
 
   // Closed-form models beside the chosen tier, evaluated at the same points.
   json comparison = json::object();
@@ -231,7 +381,7 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
     auto cf = fit_table(ct);
     comparison[tier_name(t)] = {{"erosion_rate_table", table_json(ct)},
                                 {"velocity_exponent", fits_json(cf)},
-                                {"mass_loss_measure", mass_loss_measure(t)}};
+                                {"mass_loss_measure", mass_loss_measure(t, spec.rate.removed)}};
     comp.push_back({t, {ct, cf}});
   }
 
@@ -239,14 +389,16 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
                   {"name", spec.name},
                   {"code_version", code_version},
                   {"tier", tier_name(spec.model.tier)},
-                  {"mass_loss_measure", mass_loss_measure(spec.model.tier)},
+                  {"mass_loss_measure", mass_loss_measure(spec.model.tier, spec.rate.removed)},
+                  {"replicates", spec.replicates},
                   {"spec", spec.resolved},
                   {"counts", {{"cases", cases.size()}, {"ok", ok}, {"failed", failed}, {"unstable", unstable},
                               {"with_warnings", warned}}},
                   {"cases", jcases},
                   {"erosion_rate_table", table_json(table)},
                   {"velocity_exponent", fits_json(fits)},
-                  {"comparison", comparison}};
+                  {"comparison", comparison},
+                  {"steady_state", steady_table ? steady_table_json(*steady_table) : json(nullptr)}};
 
   if (!spec.checks.empty()) {
     std::string report;
@@ -260,16 +412,42 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
     h5::write_attr(root, "name", spec.name);
     h5::write_attr(root, "code_version", code_version);
     h5::write_attr(root, "tier", std::string(tier_name(spec.model.tier)));
-    h5::write_attr(root, "mass_loss_measure", std::string(mass_loss_measure(spec.model.tier)));
+    h5::write_attr(root, "mass_loss_measure", mass_loss_measure(spec.model.tier, spec.rate.removed));
     h5::write_attr(root, "spec_json", spec.resolved.dump());
     H5::Group gc = root.createGroup("cases");
     for (std::size_t i = 0; i < cases.size(); ++i) {
       H5::Group g = gc.createGroup(cases[i].spec.id);
       write_case_group(g, cases[i], stored[i].result, code_version);
       h5::write_attr(g, "erosion_rate_mg_per_g", rates[i]);
+      h5::write_attr(g, "replicate", static_cast<long long>(cases[i].replicate));
+      h5::write_vector(g, "cumulative_removed_mass_mg", removed_mass_mg(stored[i].result, spec.rate.removed), "mg");
+      if (steady[i]) {
+        const SteadyState& st = *steady[i];
+        H5::Group sg = g.createGroup("steady_state");
+        h5::write_attr(sg, "status", std::string(steady_status_name(st.status)));
+        h5::write_attr(sg, "reason", st.reason);
+        h5::write_attr(sg, "incubation_impacts", static_cast<long long>(st.incubation_impacts));
+        h5::write_attr(sg, "incubation_erodent_g", st.incubation_erodent_g);
+        h5::write_attr(sg, "rate_mg_per_g", st.rate_mg_per_g);
+        h5::write_attr(sg, "ci95_low_mg_per_g", st.ci95_low);
+        h5::write_attr(sg, "ci95_high_mg_per_g", st.ci95_high);
+      }
     }
     H5::Group gt = root.createGroup("table");
     write_table_h5(gt, table, fits);
+    if (steady_table) {
+      H5::Group gs = root.createGroup("steady_state");
+      h5::write_attr(gs, "rule", std::string(kSteadyRule));
+      const SteadyTable& st = *steady_table;
+      const std::size_t na = st.mean.angles_deg.size(), nv = st.mean.velocities_m_s.size();
+      write_table_h5(gs, st.mean, st.fits);
+      h5::write_matrix(gs, "ci95_low_mg_per_g", st.low.values, na, nv, "mg/g");
+      h5::write_matrix(gs, "ci95_high_mg_per_g", st.high.values, na, nv, "mg/g");
+      h5::write_matrix(gs, "incubation_impacts", st.incubation_impacts.values, na, nv, "impacts (mean over replicates)");
+      h5::write_matrix(gs, "incubation_erodent_g", st.incubation_g.values, na, nv, "g (mean over replicates)");
+      std::vector<double> reps(st.replicates.begin(), st.replicates.end());
+      h5::write_matrix(gs, "replicates", reps, na, nv, "count (replicates with a steady-state measure)");
+    }
     H5::Group gcomp = root.createGroup("comparison");
     for (auto& [t, tf] : comp) {
       H5::Group g = gcomp.createGroup(tier_name(t));

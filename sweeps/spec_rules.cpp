@@ -120,14 +120,32 @@ void check_failure_model(const SweepSpec& s) {
                                              "particle's own: non-local averaging is for jc)");
 }
 
+// A patch on the sph tier's given block must leave the block's edge clear;
+// a steady-state measure needs impacts for an incubation and two thirds.
+void check_impact_rules(const SweepSpec& s) {
+  const ImpactSpec& im = s.impacts;
+  if (s.rate.steady_state && im.count < 6)
+    throw InputError("/rate/steady_state", "needs impacts/count >= 6 (got " + std::to_string(im.count) +
+                                               "): an incubation and the middle and last thirds of the steady part");
+  if (im.pattern != ImpactPattern::patch || s.model.tier != Tier::sph) return;
+  const SphParams& q = s.model.sph;
+  if (!(im.patch_side_m > 0))
+    throw InputError("/impacts/patch_side_m", "is required on the sph tier (its block is given, not planned)");
+  if (0.5 * im.patch_side_m + 4 * q.spacing_m > q.block_half_width_m)
+    throw InputError("/impacts/patch_side_m", "must leave 4 spacings to the block's edge: at most " +
+                                                  text(2 * (q.block_half_width_m - 4 * q.spacing_m)) + " here");
+}
+
 void check_spec_rules(const SweepSpec& s, const json& j) {
   if (is_discrete(s.model.tier)) {
     check_discrete_params(s.model, j["model"]["params"]);
     check_failure_model(s);
   }
-  if (static_cast<double>(s.angles_milli_deg.size()) * static_cast<double>(s.velocities_milli_m_s.size()) >
+  check_impact_rules(s);
+  if (static_cast<double>(s.angles_milli_deg.size()) * static_cast<double>(s.velocities_milli_m_s.size()) *
+          s.replicates >
       kMaxGridPoints)
-    throw InputError("/grid", "has more than " + std::to_string(kMaxGridPoints) + " points");
+    throw InputError("/grid", "has more than " + std::to_string(kMaxGridPoints) + " points (grid points x replicates)");
   for (std::size_t i = 0; i < s.output.compare_tiers.size(); ++i)
     if (!has_constants(s.material, s.output.compare_tiers[i]))
       throw InputError("/output/compare_tiers/" + std::to_string(i),

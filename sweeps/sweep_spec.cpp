@@ -41,11 +41,23 @@ ErodentSpec map_erodent(const json& e) {
 ImpactSpec map_impacts(const json& im) {
   ImpactSpec out;
   if (im.contains("count")) out.count = im["count"].get<int>();
-  if (im.value("pattern", "same-point") == "footprint") {
+  const std::string pattern = im.value("pattern", "same-point");
+  if (pattern == "footprint") {
     out.pattern = ImpactPattern::footprint;
     out.footprint_radius_m = im["footprint_radius_m"].get<double>();
-    if (im.contains("seed")) out.seed = im["seed"].get<std::uint64_t>();
   }
+  if (pattern == "patch") {
+    out.pattern = ImpactPattern::patch;
+    out.patch_side_m = im.value("patch_side_m", 0.0);
+  }
+  if (im.contains("seed")) out.seed = im["seed"].get<std::uint64_t>();
+  return out;
+}
+
+RateOptions map_rate(const json& r) {
+  RateOptions out;
+  if (r.value("removed_mass", "failed+detached") == "failed") out.removed = RemovedMass::failed;
+  out.steady_state = r.value("steady_state", out.steady_state);
   return out;
 }
 
@@ -153,6 +165,8 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
   s.material = map_target(j["target"], spec_dir);
   s.erodent = map_erodent(j["erodent"]);
   s.impacts = map_impacts(j.value("impacts", json::object()));
+  s.replicates = j.value("impacts", json::object()).value("replicates", 1);
+  s.rate = map_rate(j.value("rate", json::object()));
   s.model = map_model(j["model"]);
   s.angles_milli_deg = map_axis(j["grid"]["angle_deg"]);
   s.velocities_milli_m_s = map_axis(j["grid"]["velocity_m_s"]);

@@ -17,12 +17,21 @@ struct OutputOptions {
   double snapshot_interval_s = 0;  // ParaView snapshots of the discretised tiers; 0: none
 };
 
+// How a case's erosion rate is read from its impacts (the spec's "rate").
+enum class RemovedMass { failed_and_detached, failed };
+struct RateOptions {
+  RemovedMass removed = RemovedMass::failed_and_detached;
+  bool steady_state = false;  // also the steady-state rate (sweeps/steady_state.hpp)
+};
+
 struct SweepSpec {
   std::string name;
   std::string description;
   MaterialData material;
   ErodentSpec erodent;
   ImpactSpec impacts;
+  int replicates = 1;  // cases per grid point, each with its own seed (impact_pattern.hpp)
+  RateOptions rate;
   ModelSpec model;
   std::vector<long long> angles_milli_deg;     // grid, exact in milli-units
   std::vector<long long> velocities_milli_m_s;

@@ -5,6 +5,8 @@ add_executable(erosion_tests
   unit/test_closed_form.cpp
   unit/test_ode_impact.cpp
   unit/test_stats_fit.cpp
+  unit/test_steady_state.cpp
+  unit/test_impact_pattern.cpp
   unit/test_spec_expand.cpp
   unit/test_spec_schema.cpp
   unit/test_case_store.cpp
@@ -66,6 +68,10 @@ add_test(NAME stability.map_borders
 # A coarse five-impact erosion case end to end: rate, energy, slope, determinism, ParaView file.
 add_test(NAME erosion.five_impacts_coarse
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/erosion_case_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
+
+# The steady-state measure end to end on a small sph patch study with two replicates.
+add_test(NAME erosion.patch_steady_state
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/patch_steady_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
 
 # The economy table's verdict rule (scripts/economy.py), on hand-made measures.
 add_test(NAME scripts.economy_verdicts

@@ -110,3 +110,29 @@ TEST_CASE("from/to/step grids are inclusive and float-safe", "[unit][expand]") {
   CHECK(milli_label(75000, 3) == "075");
   CHECK(milli_label(100, 3) == "000p1");
 }
+
+TEST_CASE("Replicates: k cases per grid point, readable ids, own seeds; one replicate keeps the plain ids",
+          "[unit][expand]") {
+  nlohmann::json j = read_json(kSpecs + "/good-small.json");
+  j["impacts"] = {{"count", 10}, {"pattern", "patch"}, {"patch_side_m", 3e-4}, {"seed", 5}};
+  const auto single = expand_sweep(parse_sweep_spec(j, kSpecs));
+  REQUIRE(single.size() == 8);
+  CHECK(single[0].spec.id.rfind("a30_v060-", 0) == 0);
+  CHECK(single[0].spec.impacts.seed == 5);
+  j["impacts"]["replicates"] = 1;
+  CHECK(expand_sweep(parse_sweep_spec(j, kSpecs))[0].spec.id == single[0].spec.id);
+  j["impacts"]["replicates"] = 3;
+  const auto reps = expand_sweep(parse_sweep_spec(j, kSpecs));
+  REQUIRE(reps.size() == 24);
+  CHECK(reps[0].spec.id.rfind("a30_v060_r1-", 0) == 0);
+  CHECK(reps[2].spec.id.rfind("a30_v060_r3-", 0) == 0);
+  CHECK(reps[3].spec.id.rfind("a30_v075_r1-", 0) == 0);
+  CHECK(reps[0].param_hash == single[0].param_hash);  // replicate 1 is the unreplicated case
+  CHECK(reps[1].spec.impacts.seed != reps[0].spec.impacts.seed);
+  CHECK(reps[1].param_hash != reps[0].param_hash);
+  CHECK(reps[4].spec.impacts.seed == reps[1].spec.impacts.seed);  // the same stream at every grid point
+  CHECK(reps[2].replicate == 3);
+  // A planned patch (no side) hashes apart from a given one.
+  j["impacts"].erase("patch_side_m");
+  CHECK(expand_sweep(parse_sweep_spec(j, kSpecs))[0].param_hash != reps[0].param_hash);
+}
