@@ -9,6 +9,12 @@ and writes into DIR/plots/:
                                 fitted E = k V^N lines
   cumulative_mass_loss.png      mass loss vs impacting mass near 30 and 90 deg
                                 (the reference study's Fig. 4)
+with a steady-state measure (rate.steady_state):
+  steady_cumulative_removed_mass.png  removed mass vs erodent mass of every
+                                replicate, with the incubation and steady segments
+  steady_rate_vs_angle.png      steady rate vs angle, 95 % bars over replicates
+  steady_rate_vs_velocity.png   log-log steady rate vs velocity, every replicate,
+                                the fitted lines and N's 95 % band
 and, for the discretised tiers (profiles and histories from DIR/cases/*.h5):
   crater_depth_vs_angle.png     crater depth after all impacts vs angle (Fig. 7)
   crater_profiles.png           surface along the track at the end, per angle
@@ -127,14 +133,27 @@ def ls_line(x, y):
     return slope, intercept
 
 
-def pooled_slope(angles, vels, values):
+def rate_samples(s):
+    """(angle, velocity, rate) of every case: with replicates, each replicate is one point of the fits."""
+    return [(float(c["angle_deg"]), float(c["velocity_m_s"]),
+             math.nan if c.get("erosion_rate_mg_per_g") is None else float(c["erosion_rate_mg_per_g"]))
+            for c in s["cases"]]
+
+
+def at_angle(samples, angle):
+    v = np.array([x[1] for x in samples if abs(x[0] - angle) < 1e-9], dtype=float)
+    e = np.array([x[2] for x in samples if abs(x[0] - angle) < 1e-9], dtype=float)
+    ok = np.isfinite(e) & (e > 0)
+    return v[ok], e[ok]
+
+
+def pooled_slope(angles, samples):
     sxx = sxy = 0.0
-    for ia in range(len(angles)):
-        e = values[ia]
-        ok = np.isfinite(e) & (e > 0)
-        if ok.sum() < 2:
+    for angle in angles:
+        v, e = at_angle(samples, angle)
+        if len(v) < 2 or np.all(v == v[0]):
             continue
-        lx, ly = np.log(vels[ok]), np.log(e[ok])
+        lx, ly = np.log(v), np.log(e)
         lx, ly = lx - lx.mean(), ly - ly.mean()
         sxx, sxy = sxx + lx @ lx, sxy + lx @ ly
     return sxy / sxx if sxx > 0 else math.nan
@@ -159,19 +178,19 @@ def check_exponent_fits(s):
     """
     angles, vels, values = s["_table"]
     fits = s["velocity_exponent"]
+    samples = rate_samples(s)
     pooled = next((f for f in fits if f.get("angle_deg") is None), None)
     rows = []
     for ia, angle in enumerate(angles):
-        e = values[ia]
-        positive = np.isfinite(e) & (e > 0)
+        v, e = at_angle(samples, angle)
         fit = next((f for f in fits if f.get("angle_deg") is not None and abs(f["angle_deg"] - angle) < 1e-9), None)
-        line = ls_line(np.log(vels[positive]), np.log(e[positive]))
+        line = ls_line(np.log(v), np.log(e)) if len(v) >= 2 and not np.all(v == v[0]) else None
         if (fit is None) != (line is None) or (fit is not None and not abs(line[0] - fit["N"]) <= N_TOLERANCE):
             raise AssertionError(f"{angle:g} deg: least-squares N = {line and line[0]} but summary N = "
                                  f"{fit and fit['N']} (tolerance {N_TOLERANCE})")
         rows.append((angle, fit, line))
-    if pooled is not None and not abs(pooled_slope(angles, vels, values) - pooled["N"]) <= N_TOLERANCE:
-        raise AssertionError(f"pooled N = {pooled_slope(angles, vels, values)} but summary N = {pooled['N']}")
+    if pooled is not None and not abs(pooled_slope(angles, samples) - pooled["N"]) <= N_TOLERANCE:
+        raise AssertionError(f"pooled N = {pooled_slope(angles, samples)} but summary N = {pooled['N']}")
     return rows, pooled
 
 
@@ -248,6 +267,110 @@ def plot_cumulative_mass_loss(s, out):
     fig.suptitle(title(s, "cumulative mass loss", mass_loss=True, width=int(12.5 * 6.2 * len(chosen))), fontsize=10)
     fig.tight_layout()
     return save(fig, out / "cumulative_mass_loss.png")
+
+
+def steady_grid(t):
+    rows = lambda key: np.array([arr(r) for r in t[key]], dtype=float)
+    return arr(t["angles_deg"]), arr(t["velocities_m_s"]), rows("rate_mg_per_g"), rows("ci95_low"), rows("ci95_high")
+
+
+def plot_steady_cumulative(s, out):
+    """Cumulative removed mass against erodent mass, every replicate, with the measure's two segments."""
+    t = s["steady_state"]
+    points = sorted({(float(c["angle_deg"]), float(c["velocity_m_s"])) for c in s["cases"]})
+    cols = min(4, len(points))
+    nrows = math.ceil(len(points) / cols)
+    fig, axes = plt.subplots(nrows, cols, figsize=(max(7.0, 4.4 * cols), 3.6 * nrows + 1.0), squeeze=False)
+    for ax in axes.flat[len(points):]:
+        ax.axis("off")
+    for ax, (angle, vel) in zip(axes.flat, points):
+        reps = [c for c in s["cases"] if float(c["angle_deg"]) == angle and float(c["velocity_m_s"]) == vel]
+        colours = plt.cm.tab10(np.arange(len(reps)) % 10)
+        for colour, c in zip(colours, reps):
+            removed = arr(c["removed_mass_mg"]) * 1e3  # ug
+            m = np.arange(0, len(removed) + 1) * float(c["impacting_mass_per_impact_g"]) * 1e3  # mg
+            y = np.concatenate([[0.0], removed])
+            ax.plot(m, y, ".", color=colour, ms=3)
+            st = c.get("steady_state")
+            label = f"r{c.get('replicate', 1)}"
+            if st:
+                k = st["incubation_impacts"]
+                ax.plot([0, m[k]], [0, y[k]], "--", color=colour, lw=1)  # incubation
+                ax.plot([m[k], m[-1]], [y[k], y[k] + st["rate_mg_per_g"] * (m[-1] - m[k])], "-", color=colour, lw=1.2)
+                label += f": {st['rate_mg_per_g']:.3g} mg/g, {st['status']}, incubation {k}"
+            ax.plot([], [], "o-", color=colour, ms=3, label=label)
+        ax.set_title(f"{angle:g}°, {vel:g} m/s", fontsize=9)
+        ax.set_xlabel("cumulative erodent mass (mg)", fontsize=8)
+        ax.set_ylabel("cumulative removed mass (µg)", fontsize=8)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6)
+    fig.suptitle(title(s, "removed mass; incubation dashed, steady slope solid", mass_loss=True,
+                       width=int(14 * max(7.0, 4.4 * cols))), fontsize=9)
+    fig.tight_layout()
+    return save(fig, out / "steady_cumulative_removed_mass.png")
+
+
+def plot_steady_rate_vs_angle(s, out):
+    angles, vels, rate, lo, hi = steady_grid(s["steady_state"])
+    colours = velocity_colours(len(vels))
+    fig, ax = plt.subplots(figsize=(7.0, 5.0))
+    for iv, vel in enumerate(vels):
+        err = np.vstack([rate[:, iv] - lo[:, iv], hi[:, iv] - rate[:, iv]])
+        err = np.where(np.isfinite(err), err, 0.0)
+        ax.errorbar(angles + 0.4 * (iv - len(vels) / 2), rate[:, iv], yerr=err, fmt="o-", color=colours[iv],
+                    capsize=3, label=f"{vel:g} m/s")
+    ax.set_xlabel("impact angle (deg)")
+    ax.set_ylabel("steady erosion rate (mg/g)")
+    ax.set_xticks(angles)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, title="velocity (bars: 95 % t over replicates)", title_fontsize=8)
+    ax.set_title(title(s, "steady erosion rate vs angle", mass_loss=True, width=90), fontsize=9)
+    fig.tight_layout()
+    return save(fig, out / "steady_rate_vs_angle.png")
+
+
+def plot_steady_rate_vs_velocity(s, out):
+    t = s["steady_state"]
+    angles, vels, rate, lo, hi = steady_grid(t)
+    fits = t["velocity_exponent"]
+    colours = plt.cm.viridis(np.linspace(0.0, 0.9, max(len(angles), 1)))
+    fig, ax = plt.subplots(figsize=(7.5, 5.8))
+    vgrid = np.geomspace(np.nanmin(vels), np.nanmax(vels), 50)
+    cases = s["cases"]
+    for ia, angle in enumerate(angles):
+        pts = [(float(c["velocity_m_s"]), c["steady_state"]["rate_mg_per_g"], c["steady_state"]["status"])
+               for c in cases if float(c["angle_deg"]) == angle and c.get("steady_state")]
+        for v, e, status in pts:
+            if e > 0:
+                ax.plot(v, e, "o" if status == "steady" else "x", color=colours[ia], ms=4)
+        fit = next((f for f in fits if f.get("angle_deg") is not None and abs(f["angle_deg"] - angle) < 1e-9), None)
+        label = f"{angle:g}°"
+        if fit is not None:
+            k, N = fit["prefactor_mg_per_g_at_1_m_s"], fit["N"]
+            ax.plot(vgrid, k * vgrid ** N, "-", color=colours[ia], lw=1.2)
+            if fit.get("ci95_low") is not None:
+                # The band: N's interval pivoting about the fit at the geometric mean speed.
+                vc = math.exp(np.mean(np.log(vels)))
+                ec = k * vc ** N
+                band = [ec * (vgrid / vc) ** n for n in (fit["ci95_low"], fit["ci95_high"])]
+                ax.fill_between(vgrid, np.minimum(*band), np.maximum(*band), color=colours[ia], alpha=0.15)
+            label += f": N = {N:.2f} {ci_text(fit)}"
+        ax.plot([], [], "o-", color=colours[ia], label=label)
+    pooled = next((f for f in fits if f.get("angle_deg") is None), None)
+    extra = f"\ncommon N = {pooled['N']:.2f} {ci_text(pooled)}" if pooled else "\nno common N"
+    if np.any(np.isfinite(rate) & (rate > 0)):
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+    ax.set_xticks(vels, [f"{v:g}" for v in vels])
+    ax.minorticks_off()
+    ax.set_xlabel("impact velocity V (m/s)")
+    ax.set_ylabel("steady erosion rate E (mg/g)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8, title="o steady replicate, x not steady / unresolved; band: N's 95 % interval",
+              title_fontsize=7)
+    ax.set_title(title(s, "steady erosion rate vs velocity", mass_loss=True, width=90) + extra, fontsize=9)
+    fig.tight_layout()
+    return save(fig, out / "steady_rate_vs_velocity.png")
 
 
 def ok_cases(s):
@@ -454,6 +577,10 @@ def main(argv):
         plot_rate_vs_angle(s, out)
         plot_rate_vs_velocity(s, out, fits)
         plot_cumulative_mass_loss(s, out)
+        if s.get("steady_state"):
+            plot_steady_cumulative(s, out)
+            plot_steady_rate_vs_angle(s, out)
+            plot_steady_rate_vs_velocity(s, out)
         if any(c["tier"] in DISCRETISED_TIERS for c in s["cases"]):
             plot_crater_depth(s, out)
             plot_crater_profiles(s, directory, out)
