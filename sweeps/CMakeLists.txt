@@ -32,6 +32,7 @@ add_library(erosion_sweeps
   executor.cpp
   h5_util.cpp
   case_store.cpp
+  checkpoint_store.cpp
   stats.cpp
   steady_state.cpp
   reduce.cpp

@@ -241,12 +241,13 @@ std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase
 }
 
 void remove_stale_temporaries(const std::string& dir) {
-  const fs::path cases = fs::path(dir) / "cases";
-  if (!fs::exists(cases)) return;
-  for (const auto& e : fs::directory_iterator(cases)) {
-    const std::string name = e.path().filename().string();
-    if (name.size() > 8 && name[0] == '.' && name.rfind(".h5.tmp") == name.size() - 7)
-      fs::remove(e.path());
+  for (const char* sub : {"cases", "checkpoints"}) {  // case files and checkpoints cut off mid-write
+    const fs::path folder = fs::path(dir) / sub;
+    if (!fs::exists(folder)) continue;
+    for (const auto& e : fs::directory_iterator(folder)) {
+      const std::string name = e.path().filename().string();
+      if (name.size() > 8 && name[0] == '.' && name.rfind(".h5.tmp") == name.size() - 7) fs::remove(e.path());
+    }
   }
 }
 

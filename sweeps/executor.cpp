@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "api/run_case.hpp"
+#include "sweeps/checkpoint_store.hpp"
 #include "sweeps/snapshot_writer.hpp"
 
 #include <H5Cpp.h>
@@ -50,10 +51,11 @@ namespace {
 class CaseObserver : public Observer {
  public:
   CaseObserver(const std::atomic<bool>& stop, const std::atomic<bool>& abort, std::mutex& print,
-               const SnapshotOptions& snapshots)
-      : stop_(stop), abort_(abort), print_(print), snapshots_(snapshots) {}
-  void start(const std::string& case_id) {
-    id_ = case_id;
+               const SnapshotOptions& snapshots, const CheckpointOptions& checkpoints)
+      : stop_(stop), abort_(abort), print_(print), snapshots_(snapshots), checkpoints_(checkpoints) {}
+  void start(const CaseSpec& c) {
+    id_ = c.id;
+    history_ = c.history_key;
     writer_.reset();
   }
   bool cancelled() const override { return stop_.load() || abort_.load(); }
@@ -62,6 +64,23 @@ class CaseObserver : public Observer {
     std::fprintf(stderr, "  %s: %s\n", id_.c_str(), line.c_str());
   }
   double snapshot_interval_s() const override { return snapshots_.interval_s; }
+  bool wants_checkpoints() const override { return !checkpoints_.dir.empty() && !history_.empty(); }
+  void save_checkpoint(const StateArchive& a) override {
+    try {
+      write_checkpoint(checkpoint_path(checkpoints_.dir, history_), a, checkpoints_.code_version, history_);
+    } catch (const std::exception& e) {  // the case goes on; only a resume would lose
+      note(std::string("checkpoint not written: ") + e.what());
+    } catch (const H5::Exception& e) {
+      note("checkpoint not written: " + e.getDetailMsg());
+    }
+  }
+  bool load_checkpoint(StateArchive& a) override {
+    std::string why;
+    const bool ok = read_checkpoint(checkpoint_path(checkpoints_.dir, history_), a, checkpoints_.code_version,
+                                    history_, why);
+    if (!ok && !why.empty()) note("checkpoint not used: " + why);
+    return ok;
+  }
   void snapshot(const Snapshot& s) override {
     try {
       if (!writer_) writer_ = std::make_unique<SnapshotWriter>(snapshots_.dir, id_);
@@ -78,7 +97,8 @@ class CaseObserver : public Observer {
   const std::atomic<bool>& abort_;  // on_done threw: the run is being torn down
   std::mutex& print_;
   const SnapshotOptions& snapshots_;
-  std::string id_;
+  const CheckpointOptions& checkpoints_;
+  std::string id_, history_;
   std::unique_ptr<SnapshotWriter> writer_;
 };
 
@@ -103,13 +123,13 @@ void ThreadPoolExecutor::run(const std::vector<const CaseSpec*>& cases, const On
 
   auto worker = [&] {
     omp_set_num_threads(layout_.threads_per_case);
-    CaseObserver observer(stop_, abort, print, snapshots_);
+    CaseObserver observer(stop_, abort, print, snapshots_, checkpoints_);
     for (;;) {
       if (stop_.load() || abort.load()) break;
       const std::size_t i = next.fetch_add(1);
       if (i >= cases.size()) break;
       if (delay > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay));
-      observer.start(cases[i]->id);
+      observer.start(*cases[i]);
       CaseResult r = run_case(*cases[i], observer);
       if (stop_.load() || abort.load()) break;  // cancelled or interrupted: not a result
       std::lock_guard<std::mutex> lock(mu);

@@ -39,17 +39,25 @@ struct SnapshotOptions {
   double interval_s = 0;  // 0: none
 };
 
+// Per-impact checkpoints of the long cases, in DIR/checkpoints/ (checkpoint_store.hpp).
+struct CheckpointOptions {
+  std::string dir;           // the sweep's output directory; empty: none
+  std::string code_version;  // a checkpoint of another version is not used
+};
+
 class ThreadPoolExecutor : public Executor {
  public:
   // `stop` is polled: once set, no new case starts and running ones are cancelled.
-  ThreadPoolExecutor(PoolLayout layout, const std::atomic<bool>& stop, SnapshotOptions snapshots = {})
-      : layout_(layout), stop_(stop), snapshots_(std::move(snapshots)) {}
+  ThreadPoolExecutor(PoolLayout layout, const std::atomic<bool>& stop, SnapshotOptions snapshots = {},
+                     CheckpointOptions checkpoints = {})
+      : layout_(layout), stop_(stop), snapshots_(std::move(snapshots)), checkpoints_(std::move(checkpoints)) {}
   void run(const std::vector<const CaseSpec*>& cases, const OnDone& on_done) override;
 
  private:
   PoolLayout layout_;
   const std::atomic<bool>& stop_;
   SnapshotOptions snapshots_;
+  CheckpointOptions checkpoints_;
 };
 
 }  // namespace erosion

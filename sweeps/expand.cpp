@@ -116,6 +116,10 @@ std::vector<SweepCase> expand_sweep(const SweepSpec& s) {
         c.param_hash = hash_hex(c.canonical.dump());  // keys sorted: canonical text
         const std::string rep = s.replicates > 1 ? "_r" + std::to_string(r) : "";
         c.spec.id = "a" + milli_label(a, 1) + "_v" + milli_label(v, 3) + rep + "-" + c.param_hash.substr(0, 8);
+        // The same history with another impact count: the first impacts are the same.
+        nlohmann::json history = c.canonical;
+        history["impacts"].erase("count");
+        c.spec.history_key = "a" + milli_label(a, 1) + "_v" + milli_label(v, 3) + rep + "-" + hash_hex(history.dump());
         c.spec.angle_deg = a / 1000.0;
         c.spec.velocity_m_s = v / 1000.0;
         c.spec.material = s.material;

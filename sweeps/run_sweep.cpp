@@ -54,7 +54,7 @@ RunOutcome run_sweep(const SweepSpec& spec, const std::string& out_dir, const Ru
                  layout.threads_per_case);
   Progress progress(mine.size(), reused, opt.progress_terminal);
   for (const auto& [id, w] : reused_warnings) progress.reused_case_warned(id, w);
-  ThreadPoolExecutor pool(layout, stop, {out_dir, spec.output.snapshot_interval_s});
+  ThreadPoolExecutor pool(layout, stop, {out_dir, spec.output.snapshot_interval_s}, {out_dir, code_version()});
   pool.run(todo, [&](std::size_t k, const CaseResult& r) {
     const SweepCase& c = cases[todo_index[k]];
     write_case_file(out_dir, c, r, code_version());

@@ -7,6 +7,7 @@ add_executable(erosion_tests
   unit/test_stats_fit.cpp
   unit/test_steady_state.cpp
   unit/test_impact_pattern.cpp
+  unit/test_checkpoint.cpp
   unit/test_spec_expand.cpp
   unit/test_spec_schema.cpp
   unit/test_case_store.cpp
@@ -72,6 +73,10 @@ add_test(NAME erosion.five_impacts_coarse
 # The steady-state measure end to end on a small sph patch study with two replicates.
 add_test(NAME erosion.patch_steady_state
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/patch_steady_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
+
+# Per-impact checkpoints: kill -9 mid-case, rerun, the same summary; a finished case extended.
+add_test(NAME sweep.checkpoint_resume_after_kill
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/checkpoint_resume_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
 
 # The economy table's verdict rule (scripts/economy.py), on hand-made measures.
 add_test(NAME scripts.economy_verdicts

@@ -114,6 +114,7 @@ struct ModelSpec {
 
 struct CaseSpec {
   std::string id;
+  std::string history_key;  // names the case's impact history: its id without the impact count (checkpoints)
   double angle_deg = 90;     // from the surface: 90 = normal impact
   double velocity_m_s = 0;   // impact speed
   MaterialData material;

@@ -4,6 +4,7 @@
 #include "api/case_result.hpp"
 #include "api/case_spec.hpp"
 #include "api/snapshot.hpp"
+#include "core/state_archive.hpp"
 
 #include <string>
 
@@ -18,6 +19,14 @@ class Observer {
   // and at the start and end; 0: none.
   virtual double snapshot_interval_s() const { return 0; }
   virtual void snapshot(const Snapshot&) {}
+  // Per-impact checkpoints (discretised tiers, random aim points): after each
+  // impact the run hands its whole state to save_checkpoint; before the first
+  // it asks load_checkpoint for the state after impact k of this case's
+  // history (the same case, or the same with fewer impacts), and goes on from
+  // there. A checkpoint whose model differs is not used (a note says why).
+  virtual bool wants_checkpoints() const { return false; }
+  virtual void save_checkpoint(const StateArchive&) {}
+  virtual bool load_checkpoint(StateArchive&) { return false; }
 };
 
 CaseResult run_case(const CaseSpec& spec, Observer& observer);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/state_archive.hpp"
 #include "fe/fe_body.hpp"
 #include "sph/particles.hpp"
 
@@ -44,6 +45,14 @@ class Tie {
   }
   // The work terms with the sign of the ledger (energy taken out of the system is positive).
   const TiedWork& work() const { return work_; }
+  void archive(StateArchive& a) {  // the tied particles' indices (reorders renumber them) and the work
+    a.scope("tie");
+    a.field("tied", tied_);
+    a.field("work_viscous", work_.viscous);
+    a.field("work_artificial_stress", work_.artificial_stress);
+    a.field("work_contact", work_.contact);
+    a.scope("");
+  }
 
  private:
   fe::FeBody& fe_;

@@ -410,4 +410,29 @@ void FeBody::momentum(double out[3]) const {
   }
 }
 
+void FeBody::archive(StateArchive& a) {
+  a.scope("fe");
+  for (auto& [name, v] : {std::pair<const char*, std::vector<double>*>{"x", &x}, {"y", &y}, {"z", &z}, {"vx", &vx},
+                          {"vy", &vy}, {"vz", &vz}, {"mass", &mass}, {"fext_x", &fext_x}, {"fext_y", &fext_y},
+                          {"fext_z", &fext_z}, {"fcon_x", &fcon_x}, {"fcon_y", &fcon_y}, {"fcon_z", &fcon_z},
+                          {"element_mass", &element_mass}, {"corner_force", &corner_force_}, {"fint_x", &fint_x_},
+                          {"fint_y", &fint_y_}, {"fint_z", &fint_z_}, {"fdamp", &fdamp_}, {"hg_power", &hg_power_},
+                          {"q_power", &q_power_}, {"edge", &edge_}})
+    a.field(name, *v);
+  a.field("fixed", fixed);
+  a.field("alive", alive);
+  a.field("live_elements", live_elements);
+  mat.archive(a, "mat_");
+  a.field("stable_dt", stable_dt_);
+  a.field("damper_dt", damper_dt_);
+  a.field("eroded_mass", eroded_mass_);
+  for (auto& [name, v] : {std::pair<const char*, double*>{"kinetic", &energy_.kinetic}, {"internal", &energy_.internal},
+                          {"hourglass", &energy_.hourglass}, {"viscous", &energy_.viscous},
+                          {"boundary", &energy_.boundary}, {"eroded", &energy_.eroded},
+                          {"contact_work", &energy_.contact_work}})
+    a.field(std::string("energy_") + name, *v);
+  a.field("why", why_);
+  a.scope("");
+}
+
 }  // namespace erosion::fe

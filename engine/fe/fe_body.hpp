@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fe/hex_mesh.hpp"
+#include "core/state_archive.hpp"
 #include "materials/material_model.hpp"
 
 namespace erosion::fe {
@@ -77,6 +78,8 @@ class FeBody {
   const std::string& why() const { return why_; }
   double hourglass_energy() const { return energy_.hourglass; }
   void momentum(double out[3]) const;
+  // Checkpoint: the nodes, the elements and the forces the next kick reads.
+  void archive(StateArchive& a);
 
  private:
   MaterialModel model_;

@@ -1,5 +1,7 @@
 #include "integrate/explicit_loop.hpp"
 
+#include <type_traits>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -290,6 +292,58 @@ double ExplicitLoop::settling_out_of_balance_energy() const {
   const double tau = settling_rate_ > 0 ? 1.0 / settling_rate_ : 0.0;
   const double sum = b_.particles ? b_.particles->mass_acceleration_squared(damped_.data()) : 0.0;
   return 0.5 * tau * tau * sum + (b_.mesh ? b_.mesh->out_of_balance_energy(tau) : 0.0);
+}
+
+namespace {
+void archive_ledger(StateArchive& a, const std::string& p, EnergyLedger& e) {
+  for (auto& [name, v] : {std::pair<const char*, double*>{"kinetic_target", &e.kinetic_target},
+                          {"kinetic_spheres", &e.kinetic_spheres}, {"internal", &e.internal},
+                          {"contact", &e.contact}, {"viscous", &e.viscous},
+                          {"artificial_stress", &e.artificial_stress}, {"hourglass", &e.hourglass},
+                          {"boundary", &e.boundary}, {"eroded", &e.eroded}, {"settling", &e.settling},
+                          {"initial", &e.initial}})
+    a.field(p + name, *v);
+}
+}  // namespace
+
+void ExplicitLoop::archive(StateArchive& a) {
+  a.scope("loop");
+  a.field("time", time_);
+  a.field("dt", dt_);
+  a.field("dt_prev", dt_prev_);
+  a.field("dt_first", dt_first_);
+  std::int64_t steps = steps_;
+  a.field("steps", steps);
+  steps_ = static_cast<long>(steps);
+  a.field("max_sphere_speed", max_sphere_speed_);
+  a.field("settling_rate", settling_rate_);
+  a.field("damped", damped_);
+  archive_ledger(a, "own_energy_", own_energy_);
+  archive_ledger(a, "energy_", energy_);
+  // Spheres: one array per member.
+  std::size_t n = spheres_.size();
+  a.field("spheres", n);
+  spheres_.resize(n);
+  auto column = [&](const char* name, auto member) {
+    std::vector<double> v(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<double>(spheres_[i].*member);
+    a.field(std::string("sphere_") + name, v);
+    for (std::size_t i = 0; i < n; ++i) spheres_[i].*member = static_cast<std::remove_reference_t<decltype(spheres_[i].*member)>>(v.at(i));
+  };
+  column("x", &RigidSphere::x), column("y", &RigidSphere::y), column("z", &RigidSphere::z);
+  column("vx", &RigidSphere::vx), column("vy", &RigidSphere::vy), column("vz", &RigidSphere::vz);
+  column("wx", &RigidSphere::wx), column("wy", &RigidSphere::wy), column("wz", &RigidSphere::wz);
+  column("radius", &RigidSphere::radius), column("mass", &RigidSphere::mass);
+  column("fx", &RigidSphere::fx), column("fy", &RigidSphere::fy), column("fz", &RigidSphere::fz);
+  column("tx", &RigidSphere::tx), column("ty", &RigidSphere::ty), column("tz", &RigidSphere::tz);
+  column("active", &RigidSphere::active), column("in_contact", &RigidSphere::in_contact);
+  column("touched", &RigidSphere::touched), column("first_contact_time", &RigidSphere::first_contact_time);
+  column("last_contact_time", &RigidSphere::last_contact_time), column("peak_force", &RigidSphere::peak_force);
+  column("max_indentation", &RigidSphere::max_indentation);
+  a.scope("");
+  if (b_.particles) b_.particles->archive(a);
+  if (b_.mesh) b_.mesh->archive(a);
+  if (b_.tie) b_.tie->archive(a);
 }
 
 }  // namespace erosion

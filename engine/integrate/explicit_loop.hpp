@@ -73,6 +73,8 @@ class ExplicitLoop {
   // Debris (failed or cut-off particles) is left to fly on. A rate of 0
   // switches it off.
   void set_settling(double per_s, const std::vector<std::uint8_t>& damped);
+  // Checkpoint: the loop's clock, spheres, ledgers and settling, then its bodies'.
+  void archive(StateArchive& a);
   double settling_kinetic_energy() const;  // of the damped particles and the mesh
   // The same over the forces of the last step: sum of (F tau)^2 / 2m, tau =
   // 1 / settling rate, the kinetic energy the out-of-balance forces would

@@ -4,7 +4,10 @@
 // Stress is stored as its deviator s (xx, yy, zz, xy, yz, zx) and the
 // pressure p (positive in compression): sigma = s - p I.
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include "core/state_archive.hpp"
 
 namespace erosion {
 
@@ -32,6 +35,15 @@ struct MaterialPoints {
   // Point k takes the state of point order[k], for k < n (see core/permute.hpp).
   void permute(const std::int32_t* order, std::size_t n, std::vector<double>& scratch,
                std::vector<std::uint8_t>& scratch8);
+  // Every array above, under `prefix` (a checkpoint).
+  void archive(StateArchive& a, const std::string& prefix) {
+    std::vector<double>* v[] = {&sxx, &syy, &szz, &sxy, &syz, &szx, &pressure, &plastic_strain,
+                                &plastic_strain_rate, &damage, &softening, &length, &temperature, &energy, &density};
+    const char* names[] = {"sxx", "syy", "szz", "sxy", "syz", "szx", "pressure", "plastic_strain",
+                           "plastic_strain_rate", "damage", "softening", "length", "temperature", "energy", "density"};
+    for (int k = 0; k < 15; ++k) a.field(prefix + names[k], *v[k]);
+    a.field(prefix + "failed", failed);
+  }
 };
 
 }  // namespace erosion

@@ -125,9 +125,6 @@ void ImpactRun::start() {
   started_ = true;
   ExplicitLoop& loop = *model_.loop;
   loop.initialize();
-  r_.loss_quantum_kg = spec_.material.density_kg_m3 * model_.spacing * model_.spacing * model_.spacing * scale_;
-  r_.scene = {plan_.zone_half_width_x_m, plan_.zone_half_width_y_m, plan_.zone_depth_m,
-              plan_.block_half_width_m, plan_.block_depth_m, model_.spacing};
   const long long expected_steps = plan_.end_time_s > 0 ? static_cast<long long>(plan_.end_time_s / loop.dt()) : 0;
   {
     char buf[200];
@@ -135,11 +132,21 @@ void ImpactRun::start() {
                   r_.elements, 1e9 * loop.dt(), expected_steps);
     observer_.note(buf + plan_.summary);
   }
-  sample_every_ = std::max(1LL, expected_steps / 400);
+  // About 400 samples over the run; a patch of many impacts about 20 per
+  // contact, so that its sampling does not depend on the impact count (an
+  // extended case samples as one run with that many impacts from the start).
+  const long long per_contact = static_cast<long long>(plan_.contact_time_s / loop.dt());
+  sample_every_ = spec_.impacts.pattern == ImpactPattern::patch ? std::max(1LL, per_contact / 20)
+                                                                : std::max(1LL, expected_steps / 400);
   reserve_energy(r_.energy, static_cast<std::size_t>(2 * expected_steps / sample_every_ + 16));
   record_energy();
   snapshot_dt_ = observer_.snapshot_interval_s();
   if (snapshot_dt_ > 0) take_snapshot();
+  start_bounds();
+}
+
+void ImpactRun::start_bounds() {
+  const ExplicitLoop& loop = *model_.loop;
   const double R = spec_.erodent.radius_m(), V = spec_.velocity_m_s;
   // A bound on the run: far beyond any contact (Hertz-like duration x 50 per impact).
   t_contact_scale_ = 10.0 * R / V;
@@ -155,6 +162,9 @@ void ImpactRun::start() {
   settle_rate_ = sp.settle_rate_per_s > 0 ? sp.settle_rate_per_s : model_.material.shear_wave_speed() / R;
   settle_energy_ = sp.settle_tolerance * loop.energy().initial;  // initial: the first sphere alone
   settle_bound_ = 40.0 / settle_rate_;
+  r_.loss_quantum_kg = spec_.material.density_kg_m3 * model_.spacing * model_.spacing * model_.spacing * scale_;
+  r_.scene = {plan_.zone_half_width_x_m, plan_.zone_half_width_y_m, plan_.zone_depth_m,
+              plan_.block_half_width_m, plan_.block_depth_m, model_.spacing};
   t_max_ = 50.0 * t_contact_scale_ * offsets_.size() + (sp.settle ? settle_bound_ * offsets_.size() : 0.0);
 }
 
@@ -359,8 +369,11 @@ void ImpactRun::measure_end() {
 
 CaseResult ImpactRun::run() {
   if (!plan_scene() || !build_model()) return r_;
-  launch_sphere();
-  while (run_to_separation()) {
+  bool resumed = restore_checkpoint();
+  if (!resumed) launch_sphere();
+  while (resumed || run_to_separation()) {
+    if (!resumed) save_checkpoint();
+    resumed = false;
     if (impacts_done_ == offsets_.size()) {
       if (run_to_end_rule()) settle();
       break;
@@ -400,8 +413,131 @@ CaseResult ImpactRun::run() {
   record_energy();
   if (snapshot_dt_ > 0) take_snapshot();  // the last state, also of a case that went unstable
   if (r_.status == CaseStatus::ok) measure_end();
-  r_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  r_.wall_time_s = wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   return r_;
+}
+
+// ------------------------------------------------------------ checkpoints
+
+bool ImpactRun::checkpoints_on() const {
+  // Long cases only (random aim points), not with ParaView snapshots (their
+  // series would restart) nor non-local damage (its averaging state is not archived).
+  return observer_.wants_checkpoints() && spec_.impacts.random() && observer_.snapshot_interval_s() <= 0 &&
+         spec_.model.sph.damage_radius_m <= 0;
+}
+
+void ImpactRun::save_checkpoint() {
+  if (!checkpoints_on()) return;
+  StateArchive a(StateArchive::Mode::save);
+  archive(a);
+  observer_.save_checkpoint(a);
+}
+
+bool ImpactRun::restore_checkpoint() {
+  if (!checkpoints_on()) return false;
+  StateArchive a(StateArchive::Mode::load);
+  if (!observer_.load_checkpoint(a)) return false;
+  // The same model, or the checkpoint is of another case: the sizes the plan made.
+  auto same = [&](const char* key, double value) {
+    const auto it = a.f64.find(std::string("run/") + key);
+    return it != a.f64.end() && it->second.size() == 1 && it->second[0] == value;
+  };
+  const auto done = a.i64.find("run/impacts_done");
+  const bool fits = done != a.i64.end() && done->second.size() == 1 && done->second[0] >= 1 &&
+                    static_cast<std::size_t>(done->second[0]) <= offsets_.size();
+  if (!fits || !same("model_particles", static_cast<double>(r_.particles)) ||
+      !same("model_elements", static_cast<double>(r_.elements)) ||
+      !same("block_half_width_m", plan_.block_half_width_m) || !same("block_depth_m", plan_.block_depth_m) ||
+      !same("zone_half_width_x_m", plan_.zone_half_width_x_m) || !same("zone_depth_m", plan_.zone_depth_m)) {
+    observer_.note("checkpoint not used: it is of another model or of more impacts than this case has");
+    return false;
+  }
+  // The static parts of the loop as a fresh start makes them, then the state over them.
+  ExplicitLoop& loop = *model_.loop;
+  loop.initialize();
+  start_bounds();  // the bounds of this case's count; the settling threshold comes from the archive
+  started_ = true;
+  try {
+    archive(a);
+  } catch (const std::exception& e) {  // a damaged file: the model is half overwritten, so the case stops
+    r_.status = CaseStatus::failed;
+    r_.diagnostics += std::string("checkpoint unreadable (delete it to run from the start): ") + e.what();
+    throw std::runtime_error(r_.diagnostics);
+  }
+  // Extended beyond the saved case: its last sphere is not this case's last.
+  if (impacts_done_ < offsets_.size()) t_last_contact_ = -1;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "resumed from the checkpoint after impact %zu/%zu (t = %.4g us)", impacts_done_,
+                offsets_.size(), 1e6 * loop.time());
+  observer_.note(buf);
+  return true;
+}
+
+void ImpactRun::archive(StateArchive& a) {
+  a.scope("run");
+  double particles = static_cast<double>(r_.particles), elements = static_cast<double>(r_.elements);
+  double bw = plan_.block_half_width_m, bd = plan_.block_depth_m, zw = plan_.zone_half_width_x_m,
+         zd = plan_.zone_depth_m;
+  a.field("model_particles", particles);
+  a.field("model_elements", elements);
+  a.field("block_half_width_m", bw);
+  a.field("block_depth_m", bd);
+  a.field("zone_half_width_x_m", zw);
+  a.field("zone_depth_m", zd);
+  a.field("impacts_done", impacts_done_);
+  a.field("current", current_);
+  a.field("t_last_contact", t_last_contact_);
+  a.field("worst_error", worst_error_);
+  a.field("peak_mesh_internal", peak_mesh_internal_);
+  a.field("prev_lost", prev_lost_);
+  std::int64_t every = sample_every_;
+  a.field("sample_every", every);
+  sample_every_ = every;
+  a.field("settle_energy", settle_energy_);  // from the first sphere's energy, not the ledger's sum
+  a.field("settled_time", settled_time_);
+  a.field("settle_unfinished_ke", settle_unfinished_ke_);
+  a.field("settles", settles_);
+  double wall = wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  a.field("wall_s", wall);
+  if (!a.saving()) {
+    wall_before_ = wall;
+    start_ = std::chrono::steady_clock::now();
+  }
+  // The result so far: per impact, the cumulative masses, the energy history, the notes.
+  a.field("diagnostics", r_.diagnostics);
+  a.field("cumulative_mass_loss_kg", r_.cumulative_mass_loss_kg);
+  a.field("cumulative_detached_mass_kg", r_.cumulative_detached_mass_kg);
+  std::size_t n = r_.impacts.size();
+  a.field("impacts", n);
+  r_.impacts.resize(n);
+  auto column = [&](const char* name, double ImpactResult::*member) {
+    std::vector<double> v(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = r_.impacts[i].*member;
+    a.field(std::string("impact_") + name, v);
+    for (std::size_t i = 0; i < n; ++i) r_.impacts[i].*member = v.at(i);
+  };
+  column("contact_start_s", &ImpactResult::contact_start_s);
+  column("contact_duration_s", &ImpactResult::contact_duration_s);
+  column("peak_force_n", &ImpactResult::peak_force_n);
+  column("rebound_speed_m_s", &ImpactResult::rebound_speed_m_s);
+  column("rebound_angle_deg", &ImpactResult::rebound_angle_deg);
+  column("crater_depth_m", &ImpactResult::crater_depth_m);
+  column("crater_length_m", &ImpactResult::crater_length_m);
+  column("displaced_volume_m3", &ImpactResult::displaced_volume_m3);
+  column("max_indentation_m", &ImpactResult::max_indentation_m);
+  column("mass_loss_kg", &ImpactResult::mass_loss_kg);
+  column("fragments", &ImpactResult::fragments);
+  column("offset_x_m", &ImpactResult::offset_x_m);
+  column("offset_y_m", &ImpactResult::offset_y_m);
+  EnergyHistory& h = r_.energy;
+  for (auto& [name, v] : {std::pair<const char*, std::vector<double>*>{"time_s", &h.time_s},
+                          {"kinetic_spheres", &h.kinetic_spheres}, {"kinetic_target", &h.kinetic_target},
+                          {"internal", &h.internal}, {"contact", &h.contact}, {"viscous", &h.viscous},
+                          {"hourglass", &h.hourglass}, {"boundary", &h.boundary}, {"eroded", &h.eroded},
+                          {"settling", &h.settling}, {"total", &h.total}})
+    a.field(std::string("energy_") + name, *v);
+  a.scope("");
+  model_.loop->archive(a);
 }
 
 void ImpactRun::record_energy() {

@@ -10,6 +10,9 @@
 //   run_to_end_rule   after the last impact, to end_time_factor x its first contact
 //   measure_end       crater, profiles and residual stress of the settled target
 // run() calls them in that order; each step can be driven alone (tests).
+// With checkpoints (api/run_case.hpp) the state at the separation of every
+// impact is saved, and a run that finds one goes on from it: settle and
+// the next launch, or the end rule after the last impact.
 // A step that returns false has ended the case: result() says why.
 #include <chrono>
 #include <cstdint>
@@ -47,6 +50,11 @@ class ImpactRun {
 
  private:
   void start();               // after the first launch: initialise the loop, announce the model
+  void start_bounds();        // the run's bounds and settling rates (start, and after a restore)
+  bool checkpoints_on() const;
+  void save_checkpoint();
+  bool restore_checkpoint();  // true: the state of impact impacts_done_ is loaded
+  void archive(StateArchive& a);
   bool advance();             // one step with its records; false if unstable or cancelled
   bool within_bounds();       // false if the sphere in flight is embedded or the run is past its time bound
   void note_last_contact();   // the end rule's reference: first contact of the last sphere
@@ -87,6 +95,7 @@ class ImpactRun {
   bool settling_ = false;
   double settle_start_ = 0, settled_time_ = 0, settle_unfinished_ke_ = -1;
   int settles_ = 0;
+  double wall_before_ = 0;         // wall time of the run before a restore
 };
 
 // The whole case (ImpactRun::run).

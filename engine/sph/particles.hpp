@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/state_archive.hpp"
 #include "materials/material_points.hpp"
 
 namespace erosion::sph {
@@ -37,6 +38,18 @@ struct Particles {
   // after); the scratch buffers keep their capacity between calls.
   void permute(const std::int32_t* order, std::vector<double>& scratch, std::vector<std::uint8_t>& scratch8,
                std::vector<std::int32_t>& scratch32);
+  void archive(StateArchive& a) {  // every array, ghosts included (a checkpoint)
+    std::vector<double>* v[] = {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &mass, &x0, &y0, &z0, &P, &R, &L, &sound_speed};
+    const char* names[] = {"x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az", "mass", "x0", "y0", "z0", "P", "R", "L",
+                           "sound_speed"};
+    for (int k = 0; k < 17; ++k) a.field(names[k], *v[k]);
+    a.field("fixed", fixed);
+    a.field("top", top);
+    a.field("origin", origin);
+    a.field("ghost_source", ghost_source);
+    a.field("n_real", n_real);
+    mat.archive(a, "mat_");
+  }
 };
 
 }  // namespace erosion::sph

@@ -529,6 +529,39 @@ double SphBody::failed_mass() const {
   return m;
 }
 
+void SphBody::archive(StateArchive& a) {
+  a.scope("sph");
+  p_.archive(a);
+  for (auto& [name, v] : {std::pair<const char*, std::vector<double>*>{"C", &C_}, {"fav", &fav_}, {"fas", &fas_},
+                          {"fcon", &fcon_}, {"xb", &xb_}, {"yb", &yb_}, {"zb", &zb_}})
+    a.field(name, *v);
+  a.field("order", order_);
+  a.field("new_index", new_index_);
+  a.field("builds", builds_);
+  a.field("reorders", reorders_);
+  a.field("reordered", reordered_);
+  a.field("sorted_spread", sorted_spread_);
+  a.field("fastest", fastest_);
+  a.scope("");
+  if (!a.saving()) rebuild_list_as_last_built();
+}
+
+void SphBody::rebuild_list_as_last_built() {
+  const std::size_t n = p_.n_real;
+  std::vector<double> x(p_.x.begin(), p_.x.begin() + n), y(p_.y.begin(), p_.y.begin() + n),
+      z(p_.z.begin(), p_.z.begin() + n);
+  std::copy(xb_.begin(), xb_.begin() + n, p_.x.begin());
+  std::copy(yb_.begin(), yb_.begin() + n, p_.y.begin());
+  std::copy(zb_.begin(), zb_.begin() + n, p_.z.begin());
+  const std::size_t builds = builds_;
+  build_list();  // the ghosts and the list of the last build; xb_ stays what it was
+  builds_ = builds;
+  std::copy(x.begin(), x.end(), p_.x.begin());
+  std::copy(y.begin(), y.end(), p_.y.begin());
+  std::copy(z.begin(), z.end(), p_.z.begin());
+  refresh_ghosts();
+}
+
 Clusters SphBody::clusters() const {
   return find_clusters(p_.x.data(), p_.y.data(), p_.z.data(), p_.mass.data(), p_.mat.failed.data(), p_.n_real, list_,
                        1.5 * opt_.spacing);

@@ -104,6 +104,11 @@ class SphBody {
   // spacings) to the largest intact cluster, the target.
   std::vector<std::uint8_t> attached() const;
   Clusters clusters() const;  // the target and its fragments (sph/fragments.hpp)
+  // Checkpoint: the particles and what the next step reads of the last one;
+  // loading rebuilds the neighbour list as its last build made it (from the
+  // positions of that build), so that a restored run steps bit for bit as
+  // the uninterrupted one. Non-local damage is not archived (refused by the caller).
+  void archive(StateArchive& a);
   // Intact mass not connected to the target.
   double detached_mass() const;
   // "; first at particle i (...)" for the first particle whose state is not finite, else "".
@@ -115,6 +120,7 @@ class SphBody {
 
  private:
   void rebuild_neighbours();  // sets reordered_
+  void rebuild_list_as_last_built();  // after a checkpoint is loaded
   void build_list();
   bool resort_by_cell(double cell);  // false if the order was already that
   double mean_pair_index_distance() const;
