@@ -32,6 +32,7 @@ add_library(erosion_sweeps
   executor.cpp
   h5_util.cpp
   case_store.cpp
+  cfd_export.cpp
   checkpoint_store.cpp
   stats.cpp
   steady_state.cpp
@@ -58,6 +59,7 @@ add_executable(erosion
   cli/cmd_plan.cpp
   cli/cmd_run.cpp
   cli/cmd_reduce.cpp
+  cli/cmd_export.cpp
   cli/cmd_table.cpp
   cli/cmd_fit.cpp
   cli/cmd_plot.cpp

@@ -92,6 +92,7 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
   if (material.contains("erosion_constants"))
     for (auto& [model, block] : material["erosion_constants"].items()) block.erase("source");
   // The fracture toughness enters only the crack-band model: jc cases keep their ids.
+  material.erase("hardness");  // read by the CFD export only, by no tier
   if (s.model.sph.failure_model != FailureModel::crack_band || !is_discrete(s.model.tier)) material.erase("fracture");
   else material["fracture"].erase("source");
   return {{"angle_milli_deg", angle_milli},

@@ -88,6 +88,14 @@ MaterialData material_from_json(const json& j, const std::string& pointer) {
     if (m.fracture.source.empty()) throw InputError(f.pointer("source"), "must name where K_IC comes from");
     f.finish();
   }
+  if (r.has("hardness")) {
+    auto h = r.object("hardness");
+    m.has_hardness = true;
+    m.vickers_hardness_pa = h.positive("vickers_pa");
+    m.hardness_source = h.string("source");
+    if (m.hardness_source.empty()) throw InputError(h.pointer("source"), "must name where the hardness comes from");
+    h.finish();
+  }
   r.finish();
   validate_material(m, pointer);
   return m;
@@ -126,6 +134,7 @@ json material_to_json(const MaterialData& m) {
                     {"source", m.bitter.source}};
   if (!ec.empty()) j["erosion_constants"] = ec;
   if (m.has_fracture) j["fracture"] = {{"K_IC_pa_sqrt_m", m.fracture.K_IC_pa_sqrt_m}, {"source", m.fracture.source}};
+  if (m.has_hardness) j["hardness"] = {{"vickers_pa", m.vickers_hardness_pa}, {"source", m.hardness_source}};
   return j;
 }
 

@@ -76,6 +76,10 @@ struct MaterialData {
   BitterConstants bitter;
   bool has_fracture = false;
   FractureData fracture;
+  // Vickers hardness, for the Oka et al. (2005) export form (no tier uses it).
+  bool has_hardness = false;
+  double vickers_hardness_pa = 0;
+  std::string hardness_source;
   // G_f [J/m^2] from K_IC and the elastic constants (0 without fracture data).
   double fracture_energy_j_m2() const;
 };

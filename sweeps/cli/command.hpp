@@ -24,6 +24,7 @@ std::unique_ptr<Command> make_run_command();
 std::unique_ptr<Command> make_reduce_command();
 std::unique_ptr<Command> make_table_command();
 std::unique_ptr<Command> make_fit_command();
+std::unique_ptr<Command> make_export_command();
 std::unique_ptr<Command> make_plot_command();
 std::unique_ptr<Command> make_material_path_command();
 
@@ -37,6 +38,7 @@ inline std::vector<std::unique_ptr<Command>> make_commands() {
   out.push_back(make_reduce_command());
   out.push_back(make_table_command());
   out.push_back(make_fit_command());
+  out.push_back(make_export_command());
   out.push_back(make_plot_command());
   out.push_back(make_material_path_command());
   return out;

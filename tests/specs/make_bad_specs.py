@@ -106,6 +106,7 @@ cases = {
     "material-missing-field": (inline_material(lambda m: m["johnson_cook"].pop("B_pa")), "/target/material/johnson_cook/B_pa", "is required (a number)"),
     "material-negative-density": (inline_material(lambda m: m.__setitem__("density_kg_m3", -1)), "/target/material/density_kg_m3", "must be > 0"),
     "material-poisson-too-big": (inline_material(lambda m: m["elastic"].__setitem__("poisson_ratio", 0.7)), "/target/material/elastic/poisson_ratio", "must be in [0, 0.499] (got 0.7)"),
+    "material-hardness-no-source": (inline_material(lambda m: m.__setitem__("hardness", {"vickers_pa": 3.4e9})), "/target/material/hardness/source", "is required"),
     "material-wrong-type": (setp(["target", "material"], 7), "/target/material", "must be a material name, a path to a .json material file, or an inline material object (got integer)"),
     "material-name-with-slash": (setp(["target", "material"], "materials/ti6al4v"), "/target/material", "must be a material name (no '/' or '..')"),
     "compare-tier-unknown": (setp(["output", "compare_tiers"], ["hutchings"]), "/output/compare_tiers/0", 'must be one of "finnie", "bitter"'),
