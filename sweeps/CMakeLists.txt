@@ -33,6 +33,7 @@ add_library(erosion_sweeps
   h5_util.cpp
   case_store.cpp
   cfd_export.cpp
+  multi_fidelity.cpp
   checkpoint_store.cpp
   stats.cpp
   steady_state.cpp

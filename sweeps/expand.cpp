@@ -1,5 +1,6 @@
 #include "sweeps/expand.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 
@@ -106,9 +107,13 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
 
 std::vector<SweepCase> expand_sweep(const SweepSpec& s) {
   std::vector<SweepCase> out;
+  auto expensive = [&](long long a, long long v) {
+    const auto& p = s.multi_fidelity.points;
+    return !s.multi_fidelity.on || std::find(p.begin(), p.end(), std::make_pair(a, v)) != p.end();
+  };
   for (long long a : s.angles_milli_deg)
     for (long long v : s.velocities_milli_m_s)
-      for (int r = 1; r <= s.replicates; ++r) {
+      for (int r = 1; r <= s.replicates && expensive(a, v); ++r) {
         SweepCase c;
         c.angle_milli_deg = a;
         c.velocity_milli_m_s = v;

@@ -117,8 +117,24 @@ std::string format_table(const json& s, const std::string& format) {
                                 "Erosion rate (mg/g), tier " + s["tier"].get<std::string>() + " — " +
                                     s["mass_loss_measure"].get<std::string>(),
                                 format);
+  const bool multi = s.contains("multi_fidelity") && !s["multi_fidelity"].is_null();
+  if (multi)  // the cells the expensive tier did not run are not failures
+    for (std::size_t at; (at = out.find("(\"-\": case failed or unstable)")) != std::string::npos;)
+      out.replace(at, 31, "(\"-\": not an expensive point, or the case failed)");
   if (format == "md") {
     if (s.contains("steady_state") && !s["steady_state"].is_null()) out += steady_block(s["steady_state"]);
+    if (s.contains("multi_fidelity") && !s["multi_fidelity"].is_null()) {
+      const json& m = s["multi_fidelity"];
+      if (m["fitted"].get<bool>()) {
+        const json t = {{"angles_deg", m["angles_deg"]}, {"velocities_m_s", m["velocities_m_s"]},
+                        {"values_mg_per_g", m["corrected_mg_per_g"]}};
+        out += table_block(t, "Erosion rate (mg/g), " + m["cheap_tier"].get<std::string>() + " corrected by " +
+                                  m["expensive_tier"].get<std::string>() + " at its points (multi_fidelity in summary.json: "
+                                  "intervals, leave-one-out errors)", format);
+      } else {
+        out += "\nNo multi-fidelity correction: " + m["why_not"].get<std::string>() + ".\n";
+      }
+    }
     for (auto it = s["comparison"].begin(); it != s["comparison"].end(); ++it)
       out += table_block((*it)["erosion_rate_table"], "Erosion rate (mg/g), " + it.key() + " (closed form)", format);
   }

@@ -10,6 +10,7 @@
 
 #include "api/run_case.hpp"
 #include "sweeps/h5_util.hpp"
+#include "sweeps/multi_fidelity.hpp"
 
 namespace erosion {
 
@@ -271,6 +272,77 @@ SteadyTable build_steady_table(const SweepSpec& spec, const std::vector<SweepCas
   return st;
 }
 
+// Multi-fidelity: the cheap tier at every grid point, the expensive table
+// where it ran, the correction between them (sweeps/multi_fidelity.hpp).
+json multi_fidelity_json(const SweepSpec& spec, const std::vector<SweepCase>& cases, const RateTable& expensive,
+                         RateTable& corrected, RateTable& low, RateTable& high) {
+  const MultiFidelity& mf = spec.multi_fidelity;
+  std::vector<FidelityPoint> grid;
+  Observer never;
+  for (std::size_t ia = 0; ia < expensive.angles_deg.size(); ++ia)
+    for (std::size_t iv = 0; iv < expensive.velocities_m_s.size(); ++iv) {
+      CaseSpec cs = cases.front().spec;
+      cs.angle_deg = expensive.angles_deg[ia];
+      cs.velocity_m_s = expensive.velocities_m_s[iv];
+      cs.model.tier = mf.cheap;
+      cs.model.ode = OdeParams{};
+      grid.push_back({cs.angle_deg, cs.velocity_m_s, erosion_rate_mg_per_g(run_case(cs, never), spec.rate.removed),
+                      expensive.at(ia, iv)});
+    }
+  const Correction c = fit_correction(grid);
+  corrected = low = high = expensive;
+  json cheap_rows = json::array(), rows = json::array(), lo = json::array(), hi = json::array(), exp_rows = json::array();
+  const std::size_t nv = expensive.velocities_m_s.size();
+  for (std::size_t ia = 0; ia < expensive.angles_deg.size(); ++ia) {
+    json a = json::array(), b = json::array(), l = json::array(), h = json::array(), e = json::array();
+    for (std::size_t iv = 0; iv < nv; ++iv) {
+      const std::size_t k = ia * nv + iv;
+      a.push_back(num(grid[k].cheap_mg_per_g));
+      e.push_back(num(grid[k].expensive_mg_per_g));
+      corrected.values[k] = c.fitted ? c.corrected[k] : NAN;
+      low.values[k] = c.fitted ? c.low[k] : NAN;
+      high.values[k] = c.fitted ? c.high[k] : NAN;
+      b.push_back(num(corrected.values[k]));
+      l.push_back(num(low.values[k]));
+      h.push_back(num(high.values[k]));
+    }
+    cheap_rows.push_back(a);
+    exp_rows.push_back(e);
+    rows.push_back(b);
+    lo.push_back(l);
+    hi.push_back(h);
+  }
+  json coeffs = json::array(), loo = json::array(), points = json::array();
+  const char* names[3] = {"c0", "c1_per_deg", "c2"};
+  if (c.fitted)
+    for (int k = 0; k < 3; ++k)
+      coeffs.push_back({{"name", names[k]}, {"value", c.c[k]}, {"ci95_low", num(c.ci95_low[k])},
+                        {"ci95_high", num(c.ci95_high[k])}});
+  for (const auto& x : c.loo)
+    loo.push_back({{"angle_deg", x.angle_deg}, {"velocity_m_s", x.velocity_m_s}, {"measured_mg_per_g", x.measured_mg_per_g},
+                   {"predicted_without_it_mg_per_g", num(x.predicted_mg_per_g)}, {"ln_error", num(x.ln_error)}});
+  for (const auto& [a, v] : mf.points) points.push_back({{"angle_deg", a / 1000.0}, {"velocity_m_s", v / 1000.0}});
+  return {{"cheap_tier", tier_name(mf.cheap)},
+          {"expensive_tier", tier_name(spec.model.tier)},
+          {"expensive_points", points},
+          {"correction", "log-linear: ln(E_expensive / E_cheap) = c0 + c1 angle_deg + c2 ln V, least squares"},
+          {"fitted", c.fitted},
+          {"why_not", c.fitted ? json(nullptr) : json(c.why_not)},
+          {"coefficients", coeffs},
+          {"points_used", c.points},
+          {"dof", c.dof},
+          {"rms_ln_residual", c.fitted ? num(c.rms_ln_residual) : json(nullptr)},
+          {"left_out", c.left_out},
+          {"leave_one_out", loo},
+          {"angles_deg", expensive.angles_deg},
+          {"velocities_m_s", expensive.velocities_m_s},
+          {"cheap_mg_per_g", cheap_rows},
+          {"expensive_mg_per_g", exp_rows},
+          {"corrected_mg_per_g", rows},
+          {"ci95_low", lo},
+          {"ci95_high", hi}};
+}
+
 json steady_table_json(const SteadyTable& st) {
   auto cells = [](const RateTable& t) {
     std::vector<json> c;
@@ -365,6 +437,9 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
   const std::vector<ExponentFit> fits = fit_samples(table.angles_deg, case_samples(spec, cases, rates, use));
   std::optional<SteadyTable> steady_table;
   if (spec.rate.steady_state) steady_table = build_steady_table(spec, cases, steady);
+  json multi = nullptr;
+  RateTable mf_corrected, mf_low, mf_high;
+  if (spec.multi_fidelity.on) multi = multi_fidelity_json(spec, cases, table, mf_corrected, mf_low, mf_high);
 
   // Closed-form models beside the chosen tier, evaluated at the same points.
   json comparison = json::object();
@@ -398,7 +473,8 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
                   {"erosion_rate_table", table_json(table)},
                   {"velocity_exponent", fits_json(fits)},
                   {"comparison", comparison},
-                  {"steady_state", steady_table ? steady_table_json(*steady_table) : json(nullptr)}};
+                  {"steady_state", steady_table ? steady_table_json(*steady_table) : json(nullptr)},
+                  {"multi_fidelity", multi}};
 
   if (!spec.checks.empty()) {
     std::string report;
@@ -447,6 +523,14 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
       h5::write_matrix(gs, "incubation_erodent_g", st.incubation_g.values, na, nv, "g (mean over replicates)");
       std::vector<double> reps(st.replicates.begin(), st.replicates.end());
       h5::write_matrix(gs, "replicates", reps, na, nv, "count (replicates with a steady-state measure)");
+    }
+    if (spec.multi_fidelity.on) {
+      H5::Group gm = root.createGroup("multi_fidelity");
+      const std::size_t na = table.angles_deg.size(), nv = table.velocities_m_s.size();
+      h5::write_attr(gm, "cheap_tier", std::string(tier_name(spec.multi_fidelity.cheap)));
+      h5::write_matrix(gm, "corrected_mg_per_g", mf_corrected.values, na, nv, "mg/g");
+      h5::write_matrix(gm, "ci95_low_mg_per_g", mf_low.values, na, nv, "mg/g (95 % prediction interval)");
+      h5::write_matrix(gm, "ci95_high_mg_per_g", mf_high.values, na, nv, "mg/g (95 % prediction interval)");
     }
     H5::Group gcomp = root.createGroup("comparison");
     for (auto& [t, tf] : comp) {

@@ -1,5 +1,6 @@
 #include "sweeps/spec_rules.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -136,7 +137,31 @@ void check_impact_rules(const SweepSpec& s) {
                                                   text(2 * (q.block_half_width_m - 4 * q.spacing_m)) + " here");
 }
 
+// The expensive points lie on the grid and determine the correction; the
+// expensive tier is not the cheap one's kind.
+void check_multi_fidelity(const SweepSpec& s) {
+  const MultiFidelity& m = s.multi_fidelity;
+  if (!m.on) return;
+  const std::string at = "/multi_fidelity/";
+  if (!is_discrete(s.model.tier))
+    throw InputError(at + "cheap_tier", "the model's tier is the expensive one and must be sph, fe or sph-fe");
+  if (!has_constants(s.material, m.cheap))
+    throw InputError(at + "cheap_tier", std::string("the material has no erosion_constants.") + tier_name(m.cheap));
+  auto on = [](const std::vector<long long>& axis, long long x) {
+    return std::find(axis.begin(), axis.end(), x) != axis.end();
+  };
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    if (!on(s.angles_milli_deg, m.points[i].first) || !on(s.velocities_milli_m_s, m.points[i].second))
+      throw InputError(at + "expensive_points", "a point at " + text(m.points[i].first / 1000.0) + " deg, " +
+                                                    text(m.points[i].second / 1000.0) + " m/s is not on the grid");
+  if (m.points.size() < 4)
+    throw InputError(at + "expensive_points", "needs at least 4 distinct grid points (3 coefficients and one "
+                                              "degree of freedom); has " + std::to_string(m.points.size()));
+  if (s.replicates > 1) throw InputError(at + "expensive_points", "is not combined with impacts/replicates yet");
+}
+
 void check_spec_rules(const SweepSpec& s, const json& j) {
+  check_multi_fidelity(s);
   if (is_discrete(s.model.tier)) {
     check_discrete_params(s.model, j["model"]["params"]);
     check_failure_model(s);

@@ -142,6 +142,34 @@ std::vector<long long> map_axis(const json& axis) {
   return out;
 }
 
+// The expensive points: the grid's corners and the point nearest its centre
+// (ties to the lower value), or the list as given, in milli-units.
+MultiFidelity map_multi_fidelity(const json& m, const std::vector<long long>& angles,
+                                 const std::vector<long long>& speeds) {
+  MultiFidelity out;
+  out.on = true;
+  tier_from_name(m["cheap_tier"].get<std::string>(), out.cheap);
+  const json& pts = m["expensive_points"];
+  auto milli = [](const json& x) { return std::llround(x.get<double>() * 1000.0); };
+  if (pts.is_string()) {
+    auto nearest = [](const std::vector<long long>& axis) {
+      const double mid = 0.5 * (axis.front() + axis.back());
+      long long best = axis.front();
+      for (long long x : axis)
+        if (std::fabs(x - mid) < std::fabs(best - mid)) best = x;
+      return best;
+    };
+    for (long long a : {angles.front(), angles.back()})
+      for (long long v : {speeds.front(), speeds.back()}) out.points.emplace_back(a, v);
+    out.points.emplace_back(nearest(angles), nearest(speeds));
+  } else {
+    for (const auto& p : pts) out.points.emplace_back(milli(p["angle_deg"]), milli(p["velocity_m_s"]));
+  }
+  std::sort(out.points.begin(), out.points.end());
+  out.points.erase(std::unique(out.points.begin(), out.points.end()), out.points.end());
+  return out;
+}
+
 OutputOptions map_output(const json& o) {
   OutputOptions out;
   for (const auto& name : o.value("compare_tiers", json::array())) {
@@ -171,6 +199,8 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
   s.angles_milli_deg = map_axis(j["grid"]["angle_deg"]);
   s.velocities_milli_m_s = map_axis(j["grid"]["velocity_m_s"]);
   s.output = map_output(j.value("output", json::object()));
+  if (j.contains("multi_fidelity"))
+    s.multi_fidelity = map_multi_fidelity(j["multi_fidelity"], s.angles_milli_deg, s.velocities_milli_m_s);
   if (j.contains("checks")) s.checks = parse_checks(j["checks"]);
   check_spec_rules(s, j);
 

@@ -24,6 +24,14 @@ struct RateOptions {
   bool steady_state = false;  // also the steady-state rate (sweeps/steady_state.hpp)
 };
 
+// Multi-fidelity: the model's tier at a few grid points corrects a cheap
+// tier run everywhere (sweeps/multi_fidelity.hpp).
+struct MultiFidelity {
+  bool on = false;
+  Tier cheap = Tier::ode;
+  std::vector<std::pair<long long, long long>> points;  // (angle, velocity) in milli-units, on the grid
+};
+
 struct SweepSpec {
   std::string name;
   std::string description;
@@ -35,6 +43,7 @@ struct SweepSpec {
   ModelSpec model;
   std::vector<long long> angles_milli_deg;     // grid, exact in milli-units
   std::vector<long long> velocities_milli_m_s;
+  MultiFidelity multi_fidelity;
   OutputOptions output;
   std::vector<Check> checks;  // verification specs only
   nlohmann::json resolved;  // the spec with defaults filled and the material inlined

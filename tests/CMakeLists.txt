@@ -9,6 +9,7 @@ add_executable(erosion_tests
   unit/test_impact_pattern.cpp
   unit/test_checkpoint.cpp
   unit/test_cfd_export.cpp
+  unit/test_multi_fidelity.cpp
   unit/test_spec_expand.cpp
   unit/test_spec_schema.cpp
   unit/test_case_store.cpp
