@@ -71,6 +71,17 @@ csv=$("$bin" table "$tmp/study" --format csv | wc -l)
   && ok || bad "json table is not 6 x 4"
 "$bin" table "$tmp/missing" >/dev/null 2>&1; [ $? -ne 0 ] && ok || bad "table on a missing DIR must fail"
 
+# export: the ODE study in each CFD form; a bad model or a steady export of a five-impact study exit 2 naming the option
+for m in fluent oka finnie generic; do
+  "$bin" export "$tmp/study" --model $m --format json --no-plot >"$tmp/export.json" 2>"$tmp/export.err" \
+    && /usr/bin/python3 -c 'import json,sys; e=json.load(open(sys.argv[1])); assert e["model"]==sys.argv[2] and e["applies_to"]["target"]=="ti6al4v" and e["points"]' "$tmp/export.json" $m \
+    && [ -s "$tmp/study/exports/$m-five-impact.json" ] && ok || { bad "export $m"; cat "$tmp/export.err"; }
+done
+"$bin" export "$tmp/study" --model dnv >/dev/null 2>"$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q -- "--model" "$tmp/err" && ok || bad "export --model dnv: exit $rc, $(cat "$tmp/err")"
+"$bin" export "$tmp/study" --model fluent --rates steady >/dev/null 2>"$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q -- "--rates" "$tmp/err" && ok || bad "export --rates steady of a five-impact study: exit $rc"
+
 # material-path: a hand-checkable stress history (last line: eps_p > 0 on the JC surface)
 "$bin" material-path ti6al4v --path uniaxial-stress --rate 1e3 --strain 0.1 --no-failure >"$tmp/mp.out" 2>&1 \
   && awk 'END{exit !($8 > 0.09)}' "$tmp/mp.out" && ok || { bad "material-path"; cat "$tmp/mp.out"; }
