@@ -274,6 +274,21 @@ SteadyTable build_steady_table(const SweepSpec& spec, const std::vector<SweepCas
 
 // Multi-fidelity: the cheap tier at every grid point, the expensive table
 // where it ran, the correction between them (sweeps/multi_fidelity.hpp).
+// The case's steady state, and the same measure on its first 10, 15, ... impacts.
+json steady_with_counts(const SteadyState& s, const CaseResult& r, RemovedMass removed) {
+  json j = steady_json(s);
+  const double quantum = std::isfinite(r.loss_quantum_kg) ? r.loss_quantum_kg * 1e6 : 0.0;
+  const SteadyByCount b = steady_by_count(removed_mass_mg(r, removed), r.impacting_mass_per_impact_kg * 1e3, quantum);
+  json rows = json::array();
+  for (std::size_t i = 0; i < b.impacts.size(); ++i)
+    rows.push_back({{"impacts", b.impacts[i]}, {"rate_mg_per_g", b.states[i].rate_mg_per_g},
+                    {"ci95_low", num(b.states[i].ci95_low)}, {"ci95_high", num(b.states[i].ci95_high)},
+                    {"status", steady_status_name(b.states[i].status)}});
+  j["by_impact_count"] = rows;
+  j["settled_at_impacts"] = b.settled_at > 0 ? json(b.settled_at) : json(nullptr);
+  return j;
+}
+
 json multi_fidelity_json(const SweepSpec& spec, const std::vector<SweepCase>& cases, const RateTable& expensive,
                          RateTable& corrected, RateTable& low, RateTable& high) {
   const MultiFidelity& mf = spec.multi_fidelity;
@@ -402,7 +417,7 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
                       {"erosion_rate_mg_per_g", num(rate)},
                       {"removed_mass_mg", removed_mass_mg(r, spec.rate.removed)},
                       {"loss_quantum_mg", num(r.loss_quantum_kg * 1e6)},
-                      {"steady_state", steady[i] ? steady_json(*steady[i]) : json(nullptr)},
+                      {"steady_state", steady[i] ? steady_with_counts(*steady[i], r, spec.rate.removed) : json(nullptr)},
                       {"cumulative_mass_loss_mg", loss},
                       {"impacting_mass_per_impact_g", r.impacting_mass_per_impact_kg * 1e3},
                       {"crater_depth_m", num(r.crater_depth_m)},

@@ -130,6 +130,27 @@ SteadyState steady_state(const std::vector<double>& cumulative_mg, double eroden
   return s;
 }
 
+SteadyByCount steady_by_count(const std::vector<double>& cumulative_mg, double erodent_g, double particle_mg,
+                              int step) {
+  SteadyByCount out;
+  const int n = static_cast<int>(cumulative_mg.size());
+  for (int k = 2 * step; k < n; k += step) out.impacts.push_back(k);
+  out.impacts.push_back(n);
+  for (int k : out.impacts)
+    out.states.push_back(steady_state(std::vector<double>(cumulative_mg.begin(), cumulative_mg.begin() + k), erodent_g,
+                                      particle_mg));
+  const SteadyState& last = out.states.back();
+  if (!std::isfinite(last.ci95_low)) return out;
+  // The first count from which every later rate lies inside the final interval.
+  for (std::size_t i = out.states.size(); i-- > 0;) {
+    const double r = out.states[i].rate_mg_per_g;
+    if (r < last.ci95_low || r > last.ci95_high) break;
+    out.settled_at = out.impacts[i];
+  }
+  if (out.settled_at == n) out.settled_at = 0;  // only the last: not settled before it
+  return out;
+}
+
 ReplicateMean replicate_mean(const std::vector<double>& values) {
   ReplicateMean r;
   r.replicates = static_cast<int>(values.size());

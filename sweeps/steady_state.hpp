@@ -52,6 +52,17 @@ struct SteadyState {
 // particle or element the measure counts (the resolution of one loss).
 SteadyState steady_state(const std::vector<double>& cumulative_mg, double erodent_g, double particle_mg);
 
+// The measure on the first n impacts, n = 10, 15, ... up to all of them (and
+// all), and the count from which it stays inside the final 95 % interval:
+// how many impacts the rate needed (0 if it never settles before the last).
+struct SteadyByCount {
+  std::vector<int> impacts;
+  std::vector<SteadyState> states;
+  int settled_at = 0;
+};
+SteadyByCount steady_by_count(const std::vector<double>& cumulative_mg, double erodent_g, double particle_mg,
+                              int step = 5);
+
 // Mean over replicates with its two-sided 95 % t interval (k - 1 degrees of
 // freedom; NaN bounds with one replicate).
 struct ReplicateMean {

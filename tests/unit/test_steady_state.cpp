@@ -149,3 +149,16 @@ TEST_CASE("Velocity exponent over replicates: a known N is recovered, left-out r
   CHECK(again.back().left_out.total() == 3);
   CHECK(again.back().points == 33);
 }
+
+TEST_CASE("Steady state by impact count: the rate on the first n impacts and where it settles", "[unit][steady]") {
+  std::vector<double> m(60);
+  for (int i = 0; i < 60; ++i) m[i] = i + 1 > 20 ? 0.3 * (i + 1 - 20) : 0.0;
+  const SteadyByCount b = steady_by_count(m, 0.5, 1e-4);
+  REQUIRE(b.impacts.front() == 10);
+  REQUIRE(b.impacts.back() == 60);
+  CHECK(b.impacts.size() == 11);  // 10, 15, ..., 55, 60
+  // Exact after the join: from 30 impacts on (24 steady ones at 25) the rate is 0.6 with a zero-width interval.
+  CHECK(b.states.back().rate_mg_per_g == Approx(0.6));
+  CHECK(b.settled_at == 30);
+  CHECK(b.states[0].rate_mg_per_g < 0.6);  // 10 impacts: still incubating
+}
