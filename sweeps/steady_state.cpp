@@ -17,7 +17,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Residual sum of squares of y = c + s1 x + s2 max(0, x - k) over x = 0..n
 // (y_0 = 0: nothing is lost before the first impact). k = 0: one line.
-double hinge_sse(const std::vector<double>& y, int k) {
+// `rises`: the slope after the join is above the one before (s2 > 0).
+double hinge_sse(const std::vector<double>& y, int k, bool& rises) {
   const int cols = k > 0 ? 3 : 2;
   Eigen::MatrixXd a(y.size(), cols);
   Eigen::VectorXd b(y.size());
@@ -29,6 +30,7 @@ double hinge_sse(const std::vector<double>& y, int k) {
     b(i) = y[i];
   }
   const Eigen::VectorXd coef = a.colPivHouseholderQr().solve(b);
+  rises = k == 0 || coef(2) > 0;
   return (a * coef - b).squaredNorm();
 }
 
@@ -70,11 +72,15 @@ SteadyState steady_state(const std::vector<double>& cumulative_mg, double eroden
     y[i + 1] = cumulative_mg[i];
     d[i] = cumulative_mg[i] - (i > 0 ? cumulative_mg[i - 1] : 0.0);
   }
-  // The join: the least residual over every k that leaves kMinSteadyImpacts after it.
+  // The join: the least residual over every k that leaves kMinSteadyImpacts
+  // after it and after which the loss per impact is higher than before (an
+  // incubation); a join where it falls is no incubation, and the thirds
+  // below then say that the rate is not steady.
   double best = std::numeric_limits<double>::infinity();
   for (int k = 0; k <= n - kMinSteadyImpacts; ++k) {
-    const double sse = hinge_sse(y, k);
-    if (sse < best * (1 - 1e-12)) {
+    bool rises = true;
+    const double sse = hinge_sse(y, k, rises);
+    if (rises && sse < best * (1 - 1e-12)) {
       best = sse;
       s.incubation_impacts = k;
     }

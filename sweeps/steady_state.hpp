@@ -8,7 +8,8 @@
 //   incubation  k, the join of a continuous two-segment least-squares fit of
 //               the cumulative mass against the impact count (Hudson, JASA 61,
 //               1966: two-phase regression, join searched over every impact
-//               that leaves at least kMinSteadyImpacts after it);
+//               that leaves at least kMinSteadyImpacts after it and after
+//               which the slope is higher: a falling rate is no incubation);
 //   rate        the mean removed mass per impact after k, over the erodent
 //               mass of one impact [mg/g]; its 95 % interval from batch means
 //               (Schmeiser, Oper. Res. 30, 1982): the steady increments in up

@@ -254,6 +254,21 @@ void ImpactRun::measure_impact() {
   im.mass_loss_kg = lost - prev_lost_;
   prev_lost_ = lost;
   im.crater_depth_m = crater_depth(view(on_target()));
+  // A crater that reaches the bottom of what can deform (the sph block's held
+  // layers, the SPH zone's tied bottom or the fine zone) measures the model,
+  // not the material: say so once, with the impact.
+  const double floor_depth = spec_.model.tier == Tier::sph ? plan_.block_depth_m - 2.0 * model_.spacing
+                                                           : plan_.zone_depth_m;
+  if (!floor_reached_ && im.crater_depth_m > floor_depth - 2.0 * model_.spacing) {
+    floor_reached_ = true;
+    char buf[220];
+    std::snprintf(buf, sizeof buf,
+                  "impact %zu: the crater (%.0f um) reached within 2 spacings of the %s (%.0f um down): the model is "
+                  "too shallow for this many impacts; ",
+                  impacts_done_ + 1, 1e6 * im.crater_depth_m,
+                  spec_.model.tier == Tier::sph ? "held bottom layers" : "zone's bottom", 1e6 * floor_depth);
+    r_.diagnostics += buf;
+  }
   r_.impacts.push_back(im);
   r_.cumulative_mass_loss_kg.push_back(lost);
   // Fragments: intact pieces off the target. They stay in the model: they
@@ -497,6 +512,7 @@ void ImpactRun::archive(StateArchive& a) {
   a.field("settled_time", settled_time_);
   a.field("settle_unfinished_ke", settle_unfinished_ke_);
   a.field("settles", settles_);
+  a.field("floor_reached", floor_reached_);
   double wall = wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   a.field("wall_s", wall);
   if (!a.saving()) {

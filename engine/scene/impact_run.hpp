@@ -96,6 +96,7 @@ class ImpactRun {
   double settle_start_ = 0, settled_time_ = 0, settle_unfinished_ke_ = -1;
   int settles_ = 0;
   double wall_before_ = 0;         // wall time of the run before a restore
+  bool floor_reached_ = false;     // the crater reached the bottom of the deformable model (noted once)
 };
 
 // The whole case (ImpactRun::run).

@@ -162,3 +162,15 @@ TEST_CASE("Steady state by impact count: the rate on the first n impacts and whe
   CHECK(b.settled_at == 30);
   CHECK(b.states[0].rate_mg_per_g < 0.6);  // 10 impacts: still incubating
 }
+
+TEST_CASE("Steady state: a loss per impact that falls is no incubation, and not steady", "[unit][steady]") {
+  // 0.5 mg per impact for 25 impacts, then 0.1: the best two-segment fit
+  // joins at 25 with a falling slope, which is not an incubation.
+  std::vector<double> m(40);
+  double total = 0;
+  for (int i = 0; i < 40; ++i) m[i] = (total += i < 25 ? 0.5 : 0.1);
+  const SteadyState s = steady_state(m, 0.5, 1e-6);
+  CHECK(s.incubation_impacts < 25);
+  CHECK(s.status == SteadyStatus::not_steady);
+  CHECK(s.last_third_mg_per_g < s.middle_third_mg_per_g);
+}
