@@ -331,7 +331,15 @@ bool ImpactRun::settled() {
 
 bool ImpactRun::run_to_end_rule() {
   const ExplicitLoop& loop = *model_.loop;
-  while (loop.time() < spec_.model.sph.end_time_factor * t_last_contact_) {
+  // Same-point impacts: end_time_factor x the last sphere's first contact
+  // (the reference study's rule). A patch of many impacts settles after the
+  // last one like after every other, so end_time_factor contact times after
+  // that contact: x the time of the last of 30 impacts was 44 % of a run.
+  const double factor = spec_.model.sph.end_time_factor;
+  const double t_end = spec_.impacts.pattern == ImpactPattern::patch
+                           ? t_last_contact_ + factor * plan_.contact_time_s
+                           : factor * t_last_contact_;
+  while (loop.time() < t_end) {
     if (!within_bounds()) return false;
     if (!advance()) return false;
     note_last_contact();

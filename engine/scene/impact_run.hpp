@@ -8,6 +8,7 @@
 //   run_to_separation until the sphere in flight has left contact; measures the impact
 //   settle            damps the target to rest (in place of a long free flight)
 //   run_to_end_rule   after the last impact, to end_time_factor x its first contact
+//                     (a patch: end_time_factor contact times after it)
 //   measure_end       crater, profiles and residual stress of the settled target
 // run() calls them in that order; each step can be driven alone (tests).
 // With checkpoints (api/run_case.hpp) the state at the separation of every
