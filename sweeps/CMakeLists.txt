@@ -32,6 +32,7 @@ add_library(erosion_sweeps
   executor.cpp
   h5_util.cpp
   case_store.cpp
+  durable_file.cpp
   cfd_export.cpp
   multi_fidelity.cpp
   checkpoint_store.cpp

@@ -1,13 +1,11 @@
 #include "sweeps/case_store.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
+#include "sweeps/durable_file.hpp"
 #include "sweeps/h5_util.hpp"
 
 namespace erosion {
@@ -23,14 +21,6 @@ std::vector<double> per_impact(const CaseResult& r, F field) {
   std::vector<double> v;
   for (const auto& im : r.impacts) v.push_back(field(im));
   return v;
-}
-
-void fsync_path(const std::string& path, bool directory) {
-  const int fd = ::open(path.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
 }
 
 // The energy histories by dataset name.

@@ -163,7 +163,7 @@ double finnie_f(double angle_deg) {
   return std::tan(a) <= 1.0 / 3.0 ? std::sin(2 * a) - 3 * std::sin(a) * std::sin(a) : std::cos(a) * std::cos(a) / 3.0;
 }
 
-ExportFit fit_finnie(std::vector<RatePoint> p, std::vector<LeftOutPoint>& left_out) {
+ExportFit fit_finnie(const std::vector<RatePoint>& p, std::vector<LeftOutPoint>& left_out) {
   std::vector<RatePoint> usable;
   for (const auto& x : p) {
     if (finnie_f(x.angle_deg) > 1e-12) usable.push_back(x);

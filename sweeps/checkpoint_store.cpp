@@ -1,10 +1,8 @@
 #include "sweeps/checkpoint_store.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <filesystem>
 
+#include "sweeps/durable_file.hpp"
 #include "sweeps/h5_util.hpp"
 
 namespace erosion {
@@ -13,14 +11,6 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr const char* kFormat = "erosion-checkpoint/1";
-
-void fsync_path(const fs::path& p, bool directory) {
-  const int fd = ::open(p.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
 
 // Archive names hold '/' (scopes); HDF5 would read them as paths.
 std::string dataset_name(std::string key) {
@@ -67,8 +57,8 @@ void write_checkpoint(const std::string& path, const StateArchive& a, const std:
                       const std::string& history_key) {
   const fs::path final_path(path);
   fs::create_directories(final_path.parent_path());
-  const fs::path tmp = final_path.parent_path() / ("." + final_path.filename().string() + ".tmp");
-  {
+  // Atomic: a reader sees the last impact's state or the one before.
+  atomic_write(final_path, [&](const fs::path& tmp) {
     std::lock_guard<std::mutex> lock(h5::library_mutex());
     H5::H5File f(tmp.string(), H5F_ACC_TRUNC);
     H5::Group root = f.openGroup("/");
@@ -80,10 +70,7 @@ void write_checkpoint(const std::string& path, const StateArchive& a, const std:
     write_group(f, "i32", a.i32, H5::PredType::NATIVE_INT32);
     write_group(f, "i64", a.i64, H5::PredType::NATIVE_INT64);
     f.flush(H5F_SCOPE_GLOBAL);
-  }
-  fsync_path(tmp, false);
-  fs::rename(tmp, final_path);  // atomic: a reader sees the last impact's state or the one before
-  fsync_path(final_path.parent_path(), true);
+  });
 }
 
 bool read_checkpoint(const std::string& path, StateArchive& a, const std::string& code_version,

@@ -119,8 +119,11 @@ std::string format_table(const json& s, const std::string& format) {
                                 format);
   const bool multi = s.contains("multi_fidelity") && !s["multi_fidelity"].is_null();
   if (multi)  // the cells the expensive tier did not run are not failures
-    for (std::size_t at; (at = out.find("(\"-\": case failed or unstable)")) != std::string::npos;)
-      out.replace(at, 31, "(\"-\": not an expensive point, or the case failed)");
+    for (const std::string from = "(\"-\": case failed or unstable)";;) {
+      const std::size_t at = out.find(from);
+      if (at == std::string::npos) break;
+      out.replace(at, from.size(), "(\"-\": not an expensive point, or the case failed)");
+    }
   if (format == "md") {
     if (s.contains("steady_state") && !s["steady_state"].is_null()) out += steady_block(s["steady_state"]);
     if (s.contains("multi_fidelity") && !s["multi_fidelity"].is_null()) {

@@ -1,14 +1,12 @@
 #include "sweeps/results_writer.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 
 #include "api/run_case.hpp"
+#include "sweeps/durable_file.hpp"
 #include "sweeps/h5_util.hpp"
 #include "sweeps/multi_fidelity.hpp"
 
@@ -115,24 +113,6 @@ void write_table_h5(H5::Group& g, const RateTable& t, const std::vector<Exponent
 json left_out_json(const LeftOut& l) {
   return {{"zero_rate", l.zero_rate},   {"not_computed", l.not_computed}, {"alone_at_angle", l.alone_at_angle},
           {"unresolved", l.unresolved}, {"not_steady", l.not_steady},     {"total", l.total()}};
-}
-
-void fsync_file(const fs::path& p, bool directory) {
-  const int fd = ::open(p.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
-
-// Write to a temporary, flush it to disk, rename: readers see all or nothing.
-template <class WriteFn>
-void atomic_write(const fs::path& path, WriteFn write) {
-  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp");
-  write(tmp);
-  fsync_file(tmp, false);
-  fs::rename(tmp, path);
-  fsync_file(path.parent_path(), true);
 }
 
 }  // namespace

@@ -334,7 +334,7 @@ bool ImpactRun::run_to_end_rule() {
   // Same-point impacts: end_time_factor x the last sphere's first contact
   // (the reference study's rule). A patch of many impacts settles after the
   // last one like after every other, so end_time_factor contact times after
-  // that contact: x the time of the last of 30 impacts was 44 % of a run.
+  // that contact: x the time of the last of 30 impacts was 43 % of a run.
   const double factor = spec_.model.sph.end_time_factor;
   const double t_end = spec_.impacts.pattern == ImpactPattern::patch
                            ? t_last_contact_ + factor * plan_.contact_time_s
