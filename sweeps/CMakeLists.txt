@@ -29,6 +29,7 @@ add_library(erosion_sweeps
   sweep_spec.cpp
   resolution_presets.cpp
   expand.cpp
+  case_observer.cpp
   executor.cpp
   h5_util.cpp
   case_store.cpp
@@ -41,6 +42,7 @@ add_library(erosion_sweeps
   reduce.cpp
   results_writer.cpp
   run_sweep.cpp
+  mpi_launch.cpp
   progress.cpp
   snapshot_writer.cpp
   report.cpp
@@ -50,6 +52,23 @@ target_include_directories(erosion_sweeps PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_INCL
 target_link_libraries(erosion_sweeps PUBLIC erosion_engine ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES}
                       nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX Threads::Threads)
 add_dependencies(erosion_sweeps erosion_git_version)
+
+# MPI case scheduling (mpi_sweep.hpp) when CMake finds an MPI (Debian:
+# libopenmpi-dev); without one the same binary runs one process, and refuses
+# to run under an MPI launcher. -DEROSION_MPI=OFF builds without it.
+option(EROSION_MPI "schedule a sweep's cases across MPI ranks when an MPI is found" ON)
+if(EROSION_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+if(EROSION_MPI AND MPI_C_FOUND)
+  target_sources(erosion_sweeps PRIVATE mpi_sweep.cpp)
+  target_link_libraries(erosion_sweeps PUBLIC MPI::MPI_C)
+  message(STATUS "erosion: MPI case scheduling on (MPI ${MPI_C_VERSION})")
+else()
+  target_sources(erosion_sweeps PRIVATE mpi_sweep_none.cpp)
+  message(STATUS "erosion: no MPI; one process per run")
+endif()
+set(EROSION_HAVE_MPI ${MPI_C_FOUND} PARENT_SCOPE)
 target_include_directories(erosion_sweeps PRIVATE ${CMAKE_BINARY_DIR}/generated ${VALIJSON_INCLUDE_DIR})
 
 # The `erosion` command: main.cpp dispatches to one cli/cmd_*.cpp per subcommand.

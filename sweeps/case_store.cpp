@@ -132,7 +132,7 @@ void write_case_file(const std::string& dir, const SweepCase& c, const CaseResul
                      const std::string& code_version) {
   const fs::path final_path = case_file_path(dir, c.spec.id);
   fs::create_directories(final_path.parent_path());
-  const fs::path tmp = final_path.parent_path() / ("." + c.spec.id + ".h5.tmp");
+  const fs::path tmp = temporary_path(final_path);
   try {
     std::lock_guard<std::mutex> lock(h5::library_mutex());
     H5::H5File file(tmp.string(), H5F_ACC_TRUNC);
@@ -151,6 +151,12 @@ void write_case_file(const std::string& dir, const SweepCase& c, const CaseResul
 }
 
 std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase& c) {
+  std::string why;
+  return read_case_file(dir, c, why);
+}
+
+std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase& c, std::string& why) {
+  why.clear();
   const std::string path = case_file_path(dir, c.spec.id);
   if (!fs::exists(path)) return std::nullopt;
   try {
@@ -158,10 +164,18 @@ std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase
     H5::H5File file(path, H5F_ACC_RDONLY);
     H5::Group g = file.openGroup("/");
     using namespace h5;
-    if (!has_attr(g, "format") || read_attr_string(g, "format") != kFormat) return std::nullopt;
-    if (read_attr_string(g, "param_hash") != c.param_hash) return std::nullopt;
+    if (!has_attr(g, "format") || read_attr_string(g, "format") != kFormat) {
+      why = "written in another file format (" + (has_attr(g, "format") ? read_attr_string(g, "format") : "none") +
+            ", this build reads " + kFormat + ")";
+      return std::nullopt;
+    }
+    if (const std::string h = read_attr_string(g, "param_hash"); h != c.param_hash) {
+      why = "holds a case of another spec (parameter hash " + h + ", this spec's " + c.param_hash + ")";
+      return std::nullopt;
+    }
     StoredCase s;
     s.id = read_attr_string(g, "id");
+    s.code_version = has_attr(g, "code_version") ? read_attr_string(g, "code_version") : "unknown";
     s.param_hash = c.param_hash;
     s.tier = read_attr_string(g, "tier");
     s.angle_deg = read_attr_double(g, "angle_deg");
@@ -225,8 +239,9 @@ std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase
       r.impacts.push_back(x);
     }
     return s;
-  } catch (const H5::Exception&) {
-    return std::nullopt;  // unreadable: run the case again
+  } catch (const H5::Exception& e) {
+    why = "unreadable (" + e.getDetailMsg() + ")";
+    return std::nullopt;  // run the case again
   }
 }
 
@@ -236,7 +251,7 @@ void remove_stale_temporaries(const std::string& dir) {
     if (!fs::exists(folder)) continue;
     for (const auto& e : fs::directory_iterator(folder)) {
       const std::string name = e.path().filename().string();
-      if (name.size() > 8 && name[0] == '.' && name.rfind(".h5.tmp") == name.size() - 7) fs::remove(e.path());
+      if (is_stale_temporary(e.path())) fs::remove(e.path());
     }
   }
 }

@@ -17,6 +17,7 @@ struct StoredCase {
   std::string id;
   std::string param_hash;
   std::string tier;
+  std::string code_version;  // of the build that ran the case
   double angle_deg = 0, velocity_m_s = 0;
   CaseResult result;
 };
@@ -26,9 +27,13 @@ void write_case_file(const std::string& dir, const SweepCase& c, const CaseResul
                      const std::string& code_version);
 // The stored case if its file exists, is complete and its hash matches.
 std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase& c);
+// The same; when a file exists but is not used, `why` says why (another spec's
+// case under this id, another file format, unreadable), else it is empty.
+std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase& c, std::string& why);
 // Writes the case's attributes and datasets into an open group (case files and results.h5).
 void write_case_group(H5::Group& g, const SweepCase& c, const CaseResult& r,
                       const std::string& code_version);
+// Removes the temporaries of writers that are gone (durable_file.hpp: is_stale_temporary).
 void remove_stale_temporaries(const std::string& dir);
 
 // Test seam for the atomic write: when set, write_case_file calls the hook at

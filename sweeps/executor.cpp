@@ -14,18 +14,18 @@
 #include <thread>
 
 #include "api/run_case.hpp"
-#include "sweeps/checkpoint_store.hpp"
-#include "sweeps/snapshot_writer.hpp"
-
-#include <H5Cpp.h>
-#include <memory>
 
 namespace erosion {
 
-int usable_cores() {
+int affinity_cores() {
   int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   cpu_set_t mask;
   if (sched_getaffinity(0, sizeof(mask), &mask) == 0) cores = std::max(1, CPU_COUNT(&mask));
+  return cores;
+}
+
+int usable_cores() {
+  int cores = affinity_cores();
   // EROSION_CORES caps it (a machine shared with other jobs, the test suite's parallel tests):
   // more threads than cores make OpenMP's spinning barriers crawl.
   if (const char* env = std::getenv("EROSION_CORES")) {
@@ -45,71 +45,6 @@ PoolLayout plan_pool(int cores, int requested_jobs, std::size_t case_count) {
   p.threads_per_case = std::max(1, cores / p.workers);
   return p;
 }
-
-namespace {
-
-class CaseObserver : public Observer {
- public:
-  CaseObserver(const std::atomic<bool>& stop, const std::atomic<bool>& abort, std::mutex& print,
-               const SnapshotOptions& snapshots, const CheckpointOptions& checkpoints)
-      : stop_(stop), abort_(abort), print_(print), snapshots_(snapshots), checkpoints_(checkpoints) {}
-  void start(const CaseSpec& c) {
-    id_ = c.id;
-    history_ = c.history_key;
-    writer_.reset();
-  }
-  bool cancelled() const override { return stop_.load() || abort_.load(); }
-  void note(const std::string& line) override {
-    std::lock_guard<std::mutex> lock(print_);
-    std::fprintf(stderr, "  %s: %s\n", id_.c_str(), line.c_str());
-  }
-  double snapshot_interval_s() const override { return snapshots_.interval_s; }
-  bool wants_checkpoints() const override { return !checkpoints_.dir.empty() && !history_.empty(); }
-  void save_checkpoint(const StateArchive& a) override {
-    try {
-      write_checkpoint(checkpoint_path(checkpoints_.dir, history_), a, checkpoints_.code_version, history_);
-    } catch (const std::exception& e) {  // the case goes on; only a resume would lose
-      note(std::string("checkpoint not written: ") + e.what());
-    } catch (const H5::Exception& e) {
-      note("checkpoint not written: " + e.getDetailMsg());
-    }
-  }
-  bool load_checkpoint(StateArchive& a) override {
-    std::string why;
-    const bool ok = read_checkpoint(checkpoint_path(checkpoints_.dir, history_), a, checkpoints_.code_version,
-                                    history_, why);
-    if (!ok && !why.empty()) note("checkpoint not used: " + why);
-    return ok;
-  }
-  void snapshot(const Snapshot& s) override {
-    try {
-      if (!writer_) writer_ = std::make_unique<SnapshotWriter>(snapshots_.dir, id_);
-      writer_->write(s);
-    } catch (const std::exception& e) {  // a snapshot lost is reported, the case goes on
-      note(std::string("snapshot ") + std::to_string(s.index) + " not written: " + e.what());
-    } catch (const H5::Exception& e) {
-      note(std::string("snapshot ") + std::to_string(s.index) + " not written: " + e.getDetailMsg());
-    }
-  }
-
- private:
-  const std::atomic<bool>& stop_;
-  const std::atomic<bool>& abort_;  // on_done threw: the run is being torn down
-  std::mutex& print_;
-  const SnapshotOptions& snapshots_;
-  const CheckpointOptions& checkpoints_;
-  std::string id_, history_;
-  std::unique_ptr<SnapshotWriter> writer_;
-};
-
-// Test hook: EROSION_TEST_CASE_DELAY_MS slows every case, so that tests can
-// interrupt a sweep part-way through. Unset in normal use.
-int test_case_delay_ms() {
-  const char* v = std::getenv("EROSION_TEST_CASE_DELAY_MS");
-  return v ? std::atoi(v) : 0;
-}
-
-}  // namespace
 
 void ThreadPoolExecutor::run(const std::vector<const CaseSpec*>& cases, const OnDone& on_done) {
   std::atomic<std::size_t> next{0};

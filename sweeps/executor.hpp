@@ -1,7 +1,7 @@
 #pragma once
 // Runs a list of cases and hands each result back on the calling thread, in
-// completion order. The thread pool is one implementation; an MPI or
-// batch-shard executor plugs in behind the same interface.
+// completion order: the thread pool of one process. (Across processes, MPI
+// ranks run cases and store them themselves: mpi_sweep.hpp.)
 #include <atomic>
 #include <functional>
 #include <string>
@@ -9,6 +9,7 @@
 
 #include "api/case_result.hpp"
 #include "api/case_spec.hpp"
+#include "sweeps/case_observer.hpp"
 
 namespace erosion {
 
@@ -29,21 +30,11 @@ struct PoolLayout {
 // Divides `cores` between cases and threads so that workers * threads <= cores.
 PoolLayout plan_pool(int cores, int requested_jobs, std::size_t case_count);
 // The cores this process may run on: its CPU affinity mask (taskset, a cgroup
-// cpuset), not the machine's count, so a pinned study does not oversubscribe.
+// cpuset, an MPI launcher's binding), not the machine's count, so a pinned
+// study does not oversubscribe.
+int affinity_cores();
 // The cores this process may use: its CPU affinity, capped by EROSION_CORES if set.
 int usable_cores();
-
-// ParaView snapshots, written by the worker that runs the case (snapshot_writer.hpp).
-struct SnapshotOptions {
-  std::string dir;        // the sweep's output directory
-  double interval_s = 0;  // 0: none
-};
-
-// Per-impact checkpoints of the long cases, in DIR/checkpoints/ (checkpoint_store.hpp).
-struct CheckpointOptions {
-  std::string dir;           // the sweep's output directory; empty: none
-  std::string code_version;  // a checkpoint of another version is not used
-};
 
 class ThreadPoolExecutor : public Executor {
  public:

@@ -363,6 +363,7 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
   std::vector<double> rates;
   std::vector<std::optional<SteadyState>> steady(cases.size());
   json jcases = json::array();
+  std::map<std::string, int> case_versions;  // the builds that ran the cases: a mix is said, not hidden
   int ok = 0, failed = 0, unstable = 0, warned = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const CaseResult& r = stored[i].result;
@@ -386,8 +387,10 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
                          {"max_indentation_m", num(im.max_indentation_m)},
                          {"mass_loss_mg", im.mass_loss_kg * 1e6},
                          {"fragments", im.fragments}});
+    ++case_versions[stored[i].code_version.empty() ? code_version : stored[i].code_version];
     jcases.push_back({{"id", cases[i].spec.id},
                       {"param_hash", cases[i].param_hash},
+                      {"code_version", stored[i].code_version.empty() ? code_version : stored[i].code_version},
                       {"angle_deg", cases[i].spec.angle_deg},
                       {"velocity_m_s", cases[i].spec.velocity_m_s},
                       {"tier", tier_name(cases[i].spec.model.tier)},
@@ -458,6 +461,7 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
   json summary = {{"format", "erosion-summary/1"},
                   {"name", spec.name},
                   {"code_version", code_version},
+                  {"case_code_versions", case_versions},
                   {"tier", tier_name(spec.model.tier)},
                   {"mass_loss_measure", mass_loss_measure(spec.model.tier, spec.rate.removed)},
                   {"replicates", spec.replicates},
@@ -488,7 +492,8 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
     H5::Group gc = root.createGroup("cases");
     for (std::size_t i = 0; i < cases.size(); ++i) {
       H5::Group g = gc.createGroup(cases[i].spec.id);
-      write_case_group(g, cases[i], stored[i].result, code_version);
+      write_case_group(g, cases[i], stored[i].result,
+                       stored[i].code_version.empty() ? code_version : stored[i].code_version);
       h5::write_attr(g, "erosion_rate_mg_per_g", rates[i]);
       h5::write_attr(g, "replicate", static_cast<long long>(cases[i].replicate));
       h5::write_vector(g, "cumulative_removed_mass_mg", removed_mass_mg(stored[i].result, spec.rate.removed), "mg");

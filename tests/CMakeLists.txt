@@ -77,6 +77,10 @@ add_test(NAME erosion.patch_steady_state
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/patch_steady_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
 
 # Per-impact checkpoints: kill -9 mid-case, rerun, the same summary; a finished case extended.
+# Cases across MPI ranks (skipped, code 77, in a build without MPI or on a machine without mpirun).
+add_test(NAME sweep.mpi_ranks
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
+set_tests_properties(sweep.mpi_ranks PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME sweep.checkpoint_resume_after_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/checkpoint_resume_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
 

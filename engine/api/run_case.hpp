@@ -36,4 +36,12 @@ CaseResult run_case(const CaseSpec& spec, Observer& observer);
 // without running it. Throws std::runtime_error when it cannot be planned.
 std::string plan_summary(const CaseSpec& spec);
 
+// What a case is expected to cost, in particle-steps, to run the largest
+// first (a sweep's makespan is then set by its largest case, not by the
+// last one started): for the discretised tiers the planned zone's lattice
+// points times the planned run's steps (spacing / P-wave speed); the mesh
+// around the zone grows with it. The memoryless tiers cost 1. A case that
+// cannot be planned costs 0 (it fails at once).
+double expected_cost(const CaseSpec& spec);
+
 }  // namespace erosion

@@ -96,6 +96,20 @@ CaseResult run_case(const CaseSpec& spec, Observer& observer) {
 
 std::string plan_summary(const CaseSpec& spec) { return plan_scene(spec).summary; }
 
+double expected_cost(const CaseSpec& spec) {
+  if (!is_discrete(spec.model.tier)) return 1.0;
+  try {
+    const ScenePlan p = plan_scene(spec);
+    const double s = spec.model.sph.spacing_m;
+    if (!(s > 0) || !(p.wave_speed_m_s > 0)) return 0.0;
+    const double points = 2.0 * p.zone_half_width_x_m * p.zone_half_width_y_m * p.zone_depth_m / (s * s * s);
+    const double steps = p.end_time_s * p.wave_speed_m_s / s;
+    return points * steps;
+  } catch (const std::exception&) {
+    return 0.0;
+  }
+}
+
 std::vector<PathSample> drive_material_point(const MaterialData& material, const MaterialSwitches& switches,
                                              const PathOptions& options) {
   MaterialModel model = MaterialModel::from(material);

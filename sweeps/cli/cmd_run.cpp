@@ -10,6 +10,7 @@
 #include "sweeps/cli/command.hpp"
 #include "sweeps/cli/exit_codes.hpp"
 #include "sweeps/cli/spec_input.hpp"
+#include "sweeps/mpi_sweep.hpp"
 #include "sweeps/report.hpp"
 #include "sweeps/run_sweep.hpp"
 
@@ -52,8 +53,11 @@ class Run : public Command {
     auto* c = app.add_subcommand("run", "run a sweep into DIR (resumes what is already there)");
     c->add_option("SPEC", spec_)->required();
     c->add_option("-o,--output", out_dir_, "output directory")->required();
-    c->add_option("-j,--jobs", jobs_, "cases at once (default: all cores)")->check(CLI::Range(1, 4096));
+    c->add_option("-j,--jobs", jobs_, "cases at once (default: all cores; under mpirun: one per rank)")
+        ->check(CLI::Range(1, 4096));
     c->add_option("--shard", shard_, "K/N: run only cases with index % N == K (reduce later)");
+    c->add_flag("--rerun-other-versions", rerun_other_versions_,
+                "compute again the stored cases that another build ran (default: reuse them, named)");
     c->add_flag("--no-plots", no_plots_, "skip the PNG plots");
     c->add_flag("-q,--quiet", quiet_, "no table or fits on stdout");
     return c;
@@ -75,13 +79,25 @@ class Run : public Command {
     opt.jobs = jobs_;
     opt.quiet = quiet_;
     opt.progress_terminal = ::isatty(STDERR_FILENO) != 0;
+    opt.rerun_other_versions = rerun_other_versions_;
     if (!shard_.empty() && !parse_shard(shard_, opt.shard_index, opt.shard_count)) {
       std::fprintf(stderr, "--shard: must be K/N with 0 <= K < N (got %s)\n", shard_.c_str());
       return kBadInput;
     }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    const RunOutcome outcome = run_sweep(s, out_dir_, opt, g_stop);
+    if (launched_by_mpi() && !mpi_available()) {
+      std::fprintf(stderr,
+                   "erosion run: under an MPI launcher with several ranks, but this build has no MPI: each rank "
+                   "would run the whole sweep. Install libopenmpi-dev and rebuild (CMake finds it), or run one "
+                   "process with -j\n");
+      return kBadInput;
+    }
+    bool rank0 = true;
+    const RunOutcome outcome =
+        launched_by_mpi() ? run_sweep_mpi(s, out_dir_, opt, g_stop, rank0) : run_sweep(s, out_dir_, opt, g_stop);
+    if (outcome == RunOutcome::ranks_disagree) return kBadInput;
+    if (!rank0) return kOk;  // rank 0 reports
     if (outcome == RunOutcome::interrupted) {
       std::fprintf(stderr, "interrupted: finished cases are kept in %s/cases; run again to resume\n",
                    out_dir_.c_str());
@@ -101,7 +117,7 @@ class Run : public Command {
 
   std::string spec_, out_dir_, shard_;
   int jobs_ = 0;
-  bool no_plots_ = false, quiet_ = false;
+  bool no_plots_ = false, quiet_ = false, rerun_other_versions_ = false;
 };
 
 }  // namespace

@@ -3,11 +3,14 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "api/run_case.hpp"
 #include "sweeps/case_store.hpp"
+#include "sweeps/durable_file.hpp"
 #include "sweeps/expand.hpp"
 #include "sweeps/run_sweep.hpp"
 
@@ -32,10 +35,40 @@ TEST_CASE("A case file reads back what was written, and only for its own hash", 
   CHECK(back->result.cumulative_mass_loss_kg[4] == Approx(r.cumulative_mass_loss_kg[4]).epsilon(1e-14));
   CHECK(back->result.impacts[0].peak_force_n == r.impacts[0].peak_force_n);
   CHECK(back->result.crater_depth_m == r.crater_depth_m);
+  CHECK(back->code_version == "test");
 
   SweepCase other = cases[0];
   other.param_hash = "0000000000000000";  // same id, different parameters
-  CHECK_FALSE(read_case_file(dir.string(), other));
+  std::string why;
+  CHECK_FALSE(read_case_file(dir.string(), other, why));
+  CHECK(why == "holds a case of another spec (parameter hash " + cases[0].param_hash +
+                   ", this spec's 0000000000000000)");
+  CHECK(read_case_file(dir.string(), cases[0], why));
+  CHECK(why.empty());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Durable files: each process writes its own temporary; only a gone writer's is stale", "[unit][store]") {
+  const fs::path dir = fs::temp_directory_path() / "erosion-temporaries-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path mine = temporary_path(dir / "a.h5");
+  const std::string name = mine.filename().string();
+  CHECK(name.rfind(".a.h5~", 0) == 0);
+  const std::string host = name.substr(6, name.rfind('~') - 6);
+  auto touch = [&](const std::string& n) {
+    std::ofstream(dir / n) << "x";
+    return dir / n;
+  };
+  CHECK(is_stale_temporary(touch(name)));                       // this process: nothing of ours in flight
+  CHECK(is_stale_temporary(touch(".a.h5.tmp")));                // no writer named (older builds)
+  CHECK(is_stale_temporary(touch(".a.h5~" + host + "~999999999.tmp")));  // this host, no such process
+  CHECK_FALSE(is_stale_temporary(touch(".a.h5~" + host + "~1.tmp")));    // this host, pid 1 is alive
+  const fs::path other = touch(".a.h5~another-node.cluster~1234.tmp");
+  CHECK_FALSE(is_stale_temporary(other));  // another host may still be writing it
+  fs::last_write_time(other, fs::file_time_type::clock::now() - std::chrono::hours(25));
+  CHECK(is_stale_temporary(other));        // ... unless it has not been touched for a day
+  CHECK_FALSE(is_stale_temporary(touch("a.h5")));  // not a temporary
   fs::remove_all(dir);
 }
 
@@ -83,7 +116,8 @@ TEST_CASE("Case store: a write that fails part-way leaves nothing under the fina
     CHECK_FALSE(fs::exists(final_path));
     CHECK_FALSE(read_case_file(dir.string(), cases[0]));  // a resume runs the case again
     // What is left is the temporary, which the next run deletes before it starts.
-    CHECK(names_in(dir / "cases") == std::vector<std::string>{"." + cases[0].spec.id + ".h5.tmp"});
+    CHECK(names_in(dir / "cases") ==
+          std::vector<std::string>{temporary_path(final_path).filename().string()});
     remove_stale_temporaries(dir.string());
     CHECK(names_in(dir / "cases").empty());
     // The rerun writes the case whole.
