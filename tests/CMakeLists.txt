@@ -46,7 +46,7 @@ add_test(NAME schema.specs_and_bad_specs
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/schema/check_schemas.py ${CMAKE_SOURCE_DIR})
 # docs/spec-reference.md is generated from the schema; fails when it is stale.
 add_test(NAME spec.reference_up_to_date
-         COMMAND bash -c "t=$(mktemp) && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/spec-reference -o $t && diff -u ${CMAKE_SOURCE_DIR}/docs/spec-reference.md $t; rc=$?; rm -f $t; exit $rc")
+         COMMAND bash -c "t=$(mktemp) && /usr/bin/python3 \"$0/scripts/spec-reference\" -o $t && diff -u \"$0/docs/spec-reference.md\" $t; rc=$?; rm -f $t; exit $rc" ${CMAKE_SOURCE_DIR})
 add_test(NAME sweep.schemas_and_summary
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/schema_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
 
