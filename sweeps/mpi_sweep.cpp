@@ -39,7 +39,11 @@ enum Kind : int { kReady = 0, kDone = 1, kCancelled = 2, kWriteFailed = 3 };
 constexpr int kTagReport = 1, kTagAssign = 2;
 constexpr int kNoMore = -1;
 
+// A worker waits for rank 0's answer (a few ms); rank 0's dispatcher waits
+// for the next report (once per case, tens of seconds apart) and shares its
+// core with its own case, so it wakes less often.
 void nap() { std::this_thread::sleep_for(std::chrono::milliseconds(2)); }
+void dispatcher_nap() { std::this_thread::sleep_for(std::chrono::milliseconds(20)); }
 
 void wait_polling(MPI_Request& req) {
   int done = 0;
@@ -225,7 +229,7 @@ RunOutcome dispatch(const SweepSpec& spec, const std::string& out_dir, const Run
       if (k == kCancelled) give_back(i);
     }
     if (failed_write) abort.store(true);
-    if (!busy) nap();
+    if (!busy) dispatcher_nap();
   }
   local.join();
   progress.finish();
