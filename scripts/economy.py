@@ -7,7 +7,9 @@ SPEC (e.g. studies/economy-ti64.json) names a base study spec (target,
 erodent, impacts), a grid of points, the model of the default run (tier and
 params, e.g. the quick preset) and a list of economies. Each economy gives
 "without": the params that switch it off (a full model instead of the half,
-a near-uniform mesh instead of the graded one, ...). The tool writes one sweep
+a near-uniform mesh instead of the graded one, ...), or "with": the params of
+an economy beyond the default (a smaller block), whose run is then priced
+against the default run as the complete model. The tool writes one sweep
 spec for the default run and one per economy under DIR/specs/, runs each with
 `erosion run` into DIR/runs/<name>/ (a rerun skips finished cases), and
 compares, point by point, the run without the economy (the more complete
@@ -87,28 +89,38 @@ def read_economy_spec(path):
         where = f"/economies/{i}"
         if not isinstance(e, dict):
             raise sr.SpecError(f"{where}: must be an object")
-        sr.reject_unknown(e, {"name", "economy", "without", "note"}, where)
+        sr.reject_unknown(e, {"name", "economy", "with", "without", "note"}, where)
         n = sr.field(e, "name", where, "string")
         if not n.replace("-", "").isalnum():
             raise sr.SpecError(f"{where}/name: letters, digits and '-' only (it names a folder; got {n!r})")
         if n in names:
             raise sr.SpecError(f"{where}/name: {n!r} is used twice (or is the default run's name)")
         names.add(n)
-        without = sr.field(e, "without", where, "object")
-        if not without:
-            raise sr.SpecError(f"{where}/without: must change at least one param")
+        if "with" in e:  # an economy beyond the default: its run against the default run
+            with_ = sr.field(e, "with", where, "object")
+            if not with_:
+                raise sr.SpecError(f"{where}/with: must change at least one param")
+            if e.get("without"):
+                raise sr.SpecError(f"{where}/without: an economy given by 'with' is priced against the default run; "
+                                   "leave 'without' out")
+            without = {}
+        else:
+            with_ = {}
+            without = sr.field(e, "without", where, "object")
+            if not without:
+                raise sr.SpecError(f"{where}/without: must change at least one param")
         economies.append({"name": n, "economy": sr.field(e, "economy", where, "string"),
-                          "without": without, "note": e.get("note", "")})
+                          "with": with_, "without": without, "note": e.get("note", "")})
     return {"name": name, "path": rh.repo_path(path), "base_path": rh.repo_path(base_path), "base": base,
             "points": points, "tier": tier, "params": params, "tolerances": tol, "speed_change": speed_change,
             "economies": economies}
 
 
 def runs(spec):
-    """(name, params) of the default run and of each run without an economy."""
+    """(name, params) of the default run and of each run without an economy (or with it, for a 'with' economy)."""
     out = [(DEFAULT_NAME, dict(spec["params"]))]
     for e in spec["economies"]:
-        out.append((e["name"], {**spec["params"], **e["without"]}))
+        out.append((e["name"], {**spec["params"], **(e["with"] or e["without"])}))
     return out
 
 
@@ -242,6 +254,8 @@ def collect(spec, out_dir):
     for e in spec["economies"]:
         for p in spec["points"]:
             d, w = results[DEFAULT_NAME].get(p), results[e["name"]].get(p)
+            if e["with"]:  # the economy's own run is the economical one, the default the complete one
+                d, w = w, d
             sc = noise[p]["scatter"] if p in noise else None
             rows.append({"economy": e["name"], "angle_deg": p[0], "velocity_m_s": p[1],
                          "with": d, "without": w, **compare(d, w, spec["tolerances"], sc)})
@@ -317,7 +331,8 @@ def markdown(spec, rows, prov, noise=None):
     v = verdicts(rows, spec)
     lines = [f"# The price of each economy: {spec['name']}", "", prov["header"], "",
              f"Spec `{spec['path']}`, base `{spec['base_path']}`. Default run: tier {spec['tier']}, params {spec['params']}; each economy is switched off in turn "
-             f"(the params under 'without'). Changes are (default − without) / |without|: the run without the "
+             f"(the params under 'without'; an economy beyond the default is switched on by its 'with' params and "
+             f"the default run is its 'without'). Changes are (default − without) / |without|: the run without the "
              f"economy is the more complete model. Tolerances: erosion rate ±{100 * tol['erosion_rate']:g} %, "
              f"crater depth ±{100 * tol['crater_depth']:g} %, residual σ_x ±{100 * tol['residual_sigma_x']:g} %.", "",
              "| economy | switched off by | point | wall s (with / without) | saved × | particles | elements "
@@ -327,13 +342,14 @@ def markdown(spec, rows, prov, noise=None):
         for r in (r for r in rows if r["economy"] == e["name"]):
             d, w = r["with"], r["without"]
             point = f"{r['angle_deg']:g}°, {r['velocity_m_s']:g} m/s"
+            how = f"`{e['without']}`" if not e["with"] else f"on by `{e['with']}`"
             if r["verdict"] == "not run":
-                lines.append(f"| {e['economy']} | `{e['without']}` | {point} | – | – | – | – | – | – | – | – | – | – "
+                lines.append(f"| {e['economy']} | {how} | {point} | – | – | – | – | – | – | – | – | – | – "
                              f"| not run / not ok |")
                 continue
             c = r["changes"]
             lines.append(
-                f"| {e['economy']} | `{e['without']}` | {point} | {num(d['wall_time_s'])} / {num(w['wall_time_s'])} "
+                f"| {e['economy']} | {how} | {point} | {num(d['wall_time_s'])} / {num(w['wall_time_s'])} "
                 f"| {num(r['saved'], fmt='{:.2f}')} | {d['particles']} / {w['particles']} "
                 f"| {d['elements']} / {w['elements']} | {d['steps']} / {w['steps']} "
                 f"| {num(d['erosion_rate'])} / {num(w['erosion_rate'])} | {pct(c['erosion_rate'])} "
@@ -341,10 +357,13 @@ def markdown(spec, rows, prov, noise=None):
                 f"| {r['verdict']} |")
     lines += ["", "| economy | verdict | note |", "|---|---|---|"]
     for e in spec["economies"]:
-        word = {"within": "within tolerance at every point: kept on by default",
-                "exceeds": "**exceeds a tolerance and the scatter: switch off by default**",
+        beyond = bool(e["with"])  # not on by default: the verdict says whether it could be
+        word = {"within": "within tolerance at every point: " + ("could be the default" if beyond else
+                                                                 "kept on by default"),
+                "exceeds": "**exceeds a tolerance" + (" at some point: not to be the default**" if beyond else
+                                                      " and the scatter: switch off by default**"),
                 "unresolved": "beyond a tolerance but within the scatter of the measure: not resolved at this "
-                              "resolution (kept)",
+                              "resolution" + ("" if beyond else " (kept)"),
                 "incomplete": "incomplete (a run missing or not ok)"}[v[e["name"]]]
         lines.append(f"| {e['economy']} | {word} | {e['note']} |")
     lines += scatter_lines(spec, noise)
