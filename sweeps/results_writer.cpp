@@ -387,10 +387,11 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
                          {"max_indentation_m", num(im.max_indentation_m)},
                          {"mass_loss_mg", im.mass_loss_kg * 1e6},
                          {"fragments", im.fragments}});
-    ++case_versions[stored[i].code_version.empty() ? code_version : stored[i].code_version];
+    const std::string& ran_by = stored[i].code_version.empty() ? code_version : stored[i].code_version;
+    ++case_versions[ran_by];
     jcases.push_back({{"id", cases[i].spec.id},
                       {"param_hash", cases[i].param_hash},
-                      {"code_version", stored[i].code_version.empty() ? code_version : stored[i].code_version},
+                      {"code_version", ran_by},
                       {"angle_deg", cases[i].spec.angle_deg},
                       {"velocity_m_s", cases[i].spec.velocity_m_s},
                       {"tier", tier_name(cases[i].spec.model.tier)},

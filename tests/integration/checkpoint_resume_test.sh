@@ -37,17 +37,8 @@ grep -q "impact 2/5 left contact" "$tmp/killed.err" || bad "the killed run never
 "$bin" run "$tmp/spec5.json" -o "$tmp/killed" --no-plots -j 1 2>"$tmp/resume.err" || { cat "$tmp/resume.err"; bad "resume failed"; }
 grep -q "resumed from the checkpoint after impact [2-4]/5" "$tmp/resume.err" || bad "did not resume from a checkpoint: $(grep -m3 -i checkpoint "$tmp/resume.err")"
 
-/usr/bin/python3 - "$tmp/clean/summary.json" "$tmp/killed/summary.json" <<'PY' || bad "the resumed summary differs from the uninterrupted one"
-import json, sys
-def strip(x):
-    if isinstance(x, dict):
-        return {k: strip(v) for k, v in x.items() if k != "wall_time_s"}
-    if isinstance(x, list):
-        return [strip(v) for v in x]
-    return x
-a, b = (strip(json.load(open(p))) for p in sys.argv[1:3])
-sys.exit(0 if a == b else "summaries differ")
-PY
+/usr/bin/python3 "$(dirname "${BASH_SOURCE[0]}")/same_summary.py" "$tmp/clean" "$tmp/killed" \
+  || bad "the resumed summary differs from the uninterrupted one"
 
 "$bin" run "$tmp/spec7.json" -o "$tmp/clean" --no-plots -j 1 2>"$tmp/extend.err" || { cat "$tmp/extend.err"; bad "extension failed"; }
 grep -q "resumed from the checkpoint after impact 5/7" "$tmp/extend.err" || bad "the 7-impact case did not go on from the 5-impact one"

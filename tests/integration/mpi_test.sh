@@ -20,19 +20,7 @@ mkdir -p "$tmp/materials" && cp "$src/cases/materials/ti6al4v.json" "$tmp/materi
 ode="$src/cases/paper-ti64-ode.json"
 coupled="$src/tests/specs/mpi-two-coupled.json"
 count() { find "$1/cases" -name '*.h5' -not -name '.*' 2>/dev/null | wc -l; }
-same_summary() {  # a b: equal but for wall times
-  /usr/bin/python3 - "$1/summary.json" "$2/summary.json" <<'PY'
-import json, sys
-def strip(x):
-    if isinstance(x, dict):
-        return {k: strip(v) for k, v in x.items() if k != "wall_time_s"}
-    if isinstance(x, list):
-        return [strip(v) for v in x]
-    return x
-a, b = (strip(json.load(open(p))) for p in sys.argv[1:3])
-sys.exit(0 if a == b else "summaries differ")
-PY
-}
+same_summary() { /usr/bin/python3 "$(dirname "${BASH_SOURCE[0]}")/same_summary.py" "$1" "$2"; }  # but for wall times
 
 # Is this build an MPI build? A run under mpirun without MPI says so and exits 2.
 mpi 2 "$bin" run "$ode" -o "$tmp/probe" --no-plots -q >/dev/null 2>"$tmp/probe.err"

@@ -16,19 +16,7 @@ wait_for_cases() {  # dir, n: wait until at least n case files exist (at most 30
   for _ in $(seq 300); do [ "$(count "$1")" -ge "$2" ] && return 0; sleep 0.1; done; return 1
 }
 
-same_summary() {  # a b: equal but for wall times
-  /usr/bin/python3 - "$1/summary.json" "$2/summary.json" <<'PY'
-import json, sys
-def strip(x):
-    if isinstance(x, dict):
-        return {k: strip(v) for k, v in x.items() if k != "wall_time_s"}
-    if isinstance(x, list):
-        return [strip(v) for v in x]
-    return x
-a, b = (strip(json.load(open(p))) for p in sys.argv[1:3])
-sys.exit(0 if a == b else "summaries differ")
-PY
-}
+same_summary() { /usr/bin/python3 "$(dirname "${BASH_SOURCE[0]}")/same_summary.py" "$1" "$2"; }  # but for wall times
 
 "$bin" run "$spec" -o "$tmp/clean" --no-plots -q -j 2 2>/dev/null || bad "clean run failed"
 

@@ -7,19 +7,12 @@
 #include "fe/fe_body.hpp"
 #include "fe/hex8_kernel.hpp"
 #include "sweeps/material_json.hpp"
+#include "elastic_ti64.hpp"
 
 using namespace erosion;
 using namespace erosion::fe;
 
 namespace {
-
-MaterialModel elastic_ti64() {
-  MaterialModel model =
-      MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v-elastic.json"));
-  model.failure = false;
-  model.heating = false;
-  return model;
-}
 
 // A column of elements along z: [-w, w] x [0, w] x [-length, 0], size e.
 HexMesh column(double e, int cells, bool absorbing_bottom) {

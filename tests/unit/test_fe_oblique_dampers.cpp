@@ -14,6 +14,7 @@
 
 #include "fe/fe_body.hpp"
 #include "sweeps/material_json.hpp"
+#include "elastic_ti64.hpp"
 
 using namespace erosion;
 using namespace erosion::fe;
@@ -21,14 +22,6 @@ using namespace erosion::fe;
 namespace {
 
 using cd = std::complex<double>;
-
-MaterialModel elastic_ti64() {
-  MaterialModel model =
-      MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v-elastic.json"));
-  model.failure = false;
-  model.heating = false;
-  return model;
-}
 
 // Closed form: a plane wave (P or SV, angle theta from the face normal) in
 // an isotropic solid meets a face z = 0 (solid in z > 0) whose traction is
@@ -182,7 +175,7 @@ TEST_CASE("Dampers at 0 and 45 deg: plane P and SV beams leave the reflected ene
   // extrapolated from W = 64 and 96 e. Measured: P 0 deg -0.03 %, P 45 deg
   // 0.77 % (closed form 0.87 %), SV 0 deg -0.01 %, SV 45 deg 2.57 % (2.94 %);
   // tolerance 0.8 % of the energy, about twice the largest error. Dampers with
-  // c_p and c_s swapped leave 11 % at normal incidence.
+  // c_p and c_s swapped leave 12-13 % at normal incidence.
   const MaterialModel m = elastic_ti64();
   const double mu = m.G, lam = m.rho0 * m.wave_speed(m.rho0) * m.wave_speed(m.rho0) - 2 * mu;
   const double wa = 64, wb = 96;
