@@ -21,6 +21,7 @@ add_library(erosion_engine
   models/ode_impact.cpp
   models/sundials_ode.cpp
   scene/impact_pattern.cpp
+  scene/active_region.cpp
   scene/scene_plan.cpp
   scene/case_outputs.cpp
   scene/snapshot_builder.cpp

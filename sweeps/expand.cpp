@@ -54,6 +54,8 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
       model["params"]["friction_coefficient"] = q.friction_coefficient;
     if (q.launch_gap_m > 0) model["params"]["launch_gap_m"] = q.launch_gap_m;  // likewise
     if (q.damage_radius_m > 0) model["params"]["damage_radius_m"] = q.damage_radius_m;  // likewise
+    if (q.active_region_margin_radii >= 0)  // likewise
+      model["params"]["active_region_margin_radii"] = q.active_region_margin_radii;
     if (q.failure_model == FailureModel::crack_band) {  // likewise: jc cases keep their ids
       model["params"]["failure_model"] = "crack-band";
       model["params"]["softening"] = q.softening == Softening::linear ? "linear" : "exponential";

@@ -128,8 +128,18 @@ void check_impact_rules(const SweepSpec& s) {
   if (s.rate.steady_state && im.count < 6)
     throw InputError("/rate/steady_state", "needs impacts/count >= 6 (got " + std::to_string(im.count) +
                                                "): an incubation and the middle and last thirds of the steady part");
-  if (im.pattern != ImpactPattern::patch || s.model.tier != Tier::sph) return;
   const SphParams& q = s.model.sph;
+  if (q.active_region_margin_radii >= 0) {
+    const std::string at = "/model/params/active_region_margin_radii";
+    if (!im.random())
+      throw InputError(at, "is for random aim points (impacts/pattern \"patch\" or \"footprint\"): same-point "
+                           "impacts have one region, the planned block");
+    if (q.damage_radius_m > 0)
+      throw InputError(at, "needs local damage (damage_radius_m 0): a held particle would take averaged damage");
+    if (s.output.snapshot_interval_s > 0)
+      throw InputError(at, "is not combined with output/snapshot_interval_s yet");
+  }
+  if (im.pattern != ImpactPattern::patch || s.model.tier != Tier::sph) return;
   if (!(im.patch_side_m > 0))
     throw InputError("/impacts/patch_side_m", "is required on the sph tier (its block is given, not planned)");
   if (0.5 * im.patch_side_m + 4 * q.spacing_m > q.block_half_width_m)

@@ -103,6 +103,7 @@ void map_discrete(const json& p, ModelSpec& m) {
   q.fracture_energy_scale = p.value("fracture_energy_scale", q.fracture_energy_scale);
   q.friction_coefficient = p.value("friction_coefficient", q.friction_coefficient);
   q.damage_radius_m = p.value("damage_radius_m", q.damage_radius_m);
+  q.active_region_margin_radii = p.value("active_region_margin_radii", q.active_region_margin_radii);
   if (m.tier == Tier::sph) return;
   f.zone_half_width_m = p.value("zone_half_width_m", 0.0);  // 0 = planned
   f.zone_depth_m = p.value("zone_depth_m", 0.0);

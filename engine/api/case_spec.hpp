@@ -87,6 +87,9 @@ struct SphParams {
   double fracture_energy_scale = 1.0;        // crack_band: G_f x this (a sensitivity study)
   double friction_coefficient = 0;  // Coulomb, sphere-target (the sphere spins); 0: frictionless
   double damage_radius_m = 0;       // SPH particles: non-local damage averaging radius; 0: local damage
+  // Random aim points: each impact integrates only a box around its crater
+  // grown by this many ODE contact radii (scene/active_region.hpp); < 0: the whole target.
+  double active_region_margin_radii = -1;
 };
 
 // fe and sph-fe tiers: a graded hex8 block [-W, W] x [0, W] x [-D, 0] (the

@@ -61,6 +61,7 @@ void Tie::follow_nodes(double k, sph::Particles& p, const double* viscous, const
 #pragma omp parallel for schedule(static) reduction(+ : w_av, w_as, w_con)
   for (std::size_t t = 0; t < nt; ++t) {
     const std::int32_t i = tied_[t];
+    if (p.fixed[i] & sph::kHeld) continue;  // at rest with its held nodes (hold_with_nodes)
     double v[3] = {0, 0, 0};
     for (int c = 0; c < 4; ++c) {
       const std::int32_t a = tie_nodes_[t][c];
@@ -88,6 +89,14 @@ void Tie::transfer_forces(const sph::Particles& p) {
       const double w = tie_weights_[t][c];
       fe_.fext_x[a] += w * fx; fe_.fext_y[a] += w * fy; fe_.fext_z[a] += w * fz;
     }
+  }
+}
+
+void Tie::hold_with_nodes(std::vector<std::uint8_t>& held_particles) const {
+  for (std::size_t t = 0; t < tied_.size(); ++t) {
+    bool all = true;
+    for (int c = 0; c < 4; ++c) all = all && fe_.held[tie_nodes_[t][c]];
+    held_particles.at(tied_[t]) = all;
   }
 }
 

@@ -38,7 +38,10 @@ class Tie {
   void follow_nodes(double k, sph::Particles& p, const double* viscous, const double* artificial_stress,
                     const double* contact);
   // The tied particles' forces m a (stress, viscosity, artificial stress, contact) onto the face nodes.
+  // (A held particle's is the one it had when it was held.)
   void transfer_forces(const sph::Particles& p);
+  // The active region: a tied particle is held when all its nodes are (fe_.held), else it moves.
+  void hold_with_nodes(std::vector<std::uint8_t>& held_particles) const;
   // The particles were reordered: old particle i is now new_index[i].
   void renumber(const std::int32_t* new_index) {
     for (auto& i : tied_) i = new_index[i];

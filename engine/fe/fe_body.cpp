@@ -62,6 +62,7 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
                   &fint_z_})
     v->assign(n, 0.0);
   fixed.assign(n, 0);
+  held.assign(n, 0);
   for (std::size_t a = 0; a < n; ++a)
     if (mesh_.on_symmetry_plane[a]) fixed[a] = kNodeFixY;
   mat.reset(E, model_);
@@ -120,6 +121,50 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
     for (int d = 0; d < 3; ++d)
       if (damp_c_[3 * a + d] > 0) damper_dt_ = std::min(damper_dt_, mass[a] / damp_c_[3 * a + d]);
   stable_dt_ = std::min(stable_dt_, damper_dt_);
+  refresh_blocks();
+}
+
+int FeBody::lanes() const {
+  static const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
+  return opt_.element_lanes == 2 || !cpu_has_avx2 ? 2 : 4;
+}
+
+void FeBody::refresh_blocks() {
+  const std::size_t E = elements(), L = static_cast<std::size_t>(lanes());
+  const std::size_t nblocks = (E + L - 1) / L;
+  blocks_.clear();
+  for (std::size_t blk = 0; blk < nblocks; ++blk) {
+    bool moves = false;
+    for (std::size_t e = blk * L; e < std::min(E, (blk + 1) * L) && !moves; ++e)
+      for (int c = 0; c < 8 && !moves; ++c) moves = !held[mesh_.conn[8 * e + c]];
+    if (moves) blocks_.push_back(static_cast<std::int32_t>(blk));
+  }
+}
+
+std::size_t FeBody::computed_elements() const {
+  const std::size_t L = static_cast<std::size_t>(lanes());
+  std::size_t n = 0;
+  for (std::int32_t blk : blocks_) n += std::min(elements(), (blk + 1) * L) - blk * L;
+  return n;
+}
+
+double FeBody::set_held(const std::vector<std::uint8_t>& h) {
+  const std::size_t n = nodes(), E = elements();
+  double ke = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    held[a] = h.at(a) ? 1 : 0;
+    if (!held[a]) continue;
+    ke += 0.5 * mass[a] * (vx[a] * vx[a] + vy[a] * vy[a] + vz[a] * vz[a]);
+    vx[a] = vy[a] = vz[a] = 0.0;
+  }
+  refresh_blocks();
+  // A wholly held element dissipates nothing from now on.
+  for (std::size_t e = 0; e < E; ++e) {
+    bool all = true;
+    for (int c = 0; c < 8 && all; ++c) all = held[mesh_.conn[8 * e + c]] != 0;
+    if (all) hg_power_[e] = q_power_[e] = 0.0;
+  }
+  return ke;
 }
 
 // One block of N elements (one per lane) of the element loop: kinematics,
@@ -269,14 +314,15 @@ __attribute__((target("avx2"), flatten)) void FeBody::update_element_block_avx2(
 bool FeBody::compute_forces(double dt, double time) {
   const std::size_t E = elements(), n = nodes();
   const std::int32_t* conn = mesh_.conn.data();
-  static const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
-  const int lanes = opt_.element_lanes == 2 || !cpu_has_avx2 ? 2 : 4;
+  const int lanes = this->lanes();
   double best_dt = 1e300;
   int erode_count = 0;
   ElementFlags flags;
-  const std::size_t blocks = (E + lanes - 1) / lanes;
+  const std::int32_t* block_list = blocks_.data();  // all blocks, or those of the active region
+  const std::size_t blocks = blocks_.size();
 #pragma omp parallel for schedule(static) reduction(min : best_dt) reduction(+ : erode_count)
-  for (std::size_t blk = 0; blk < blocks; ++blk) {
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t blk = static_cast<std::size_t>(block_list[b]);
     if (lanes == 4)
       update_element_block_avx2(blk, dt, best_dt, erode_count, flags);
     else
@@ -332,8 +378,15 @@ bool FeBody::compute_forces(double dt, double time) {
 void FeBody::kick(double k) {
   const std::size_t n = nodes();
   double w_damp = 0, w_con = 0;
-#pragma omp parallel for schedule(static) reduction(+ : w_damp, w_con)
+  std::size_t held_hits = 0;
+#pragma omp parallel for schedule(static) reduction(+ : w_damp, w_con, held_hits)
   for (std::size_t a = 0; a < n; ++a) {
+    if (held[a]) {  // at rest; a contact force here would do work nobody books
+      held_hits += (fcon_x[a] != 0.0) | (fcon_y[a] != 0.0) | (fcon_z[a] != 0.0);
+      fext_x[a] = fext_y[a] = fext_z[a] = 0;
+      fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
+      continue;
+    }
     const double* fd = &fdamp_[3 * a];
     double F[3];
     net_force(a, F);
@@ -352,6 +405,7 @@ void FeBody::kick(double k) {
   }
   energy_.boundary -= w_damp;
   energy_.contact_work += w_con;
+  held_contacts_ += held_hits;
 }
 
 void FeBody::drift(double dt) {
@@ -383,7 +437,7 @@ double FeBody::out_of_balance_energy(double tau) const {
   double sum = 0;
 #pragma omp parallel for schedule(static) reduction(+ : sum)
   for (std::size_t a = 0; a < n; ++a) {
-    if (!(mass[a] > 0)) continue;
+    if (!(mass[a] > 0) || held[a]) continue;
     double F[3];
     net_force(a, F);
     double f2 = 0;
@@ -420,6 +474,8 @@ void FeBody::archive(StateArchive& a) {
                           {"q_power", &q_power_}, {"edge", &edge_}})
     a.field(name, *v);
   a.field("fixed", fixed);
+  if (a.saving() || a.u8.count("fe/held")) a.field("held", held);  // (older checkpoints: none held)
+  else held.assign(nodes(), 0);
   a.field("alive", alive);
   a.field("live_elements", live_elements);
   mat.archive(a, "mat_");
@@ -433,6 +489,7 @@ void FeBody::archive(StateArchive& a) {
     a.field(std::string("energy_") + name, *v);
   a.field("why", why_);
   a.scope("");
+  if (!a.saving()) refresh_blocks();
 }
 
 }  // namespace erosion::fe

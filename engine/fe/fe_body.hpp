@@ -56,6 +56,16 @@ class FeBody {
   MaterialPoints mat;                           // one per element
   std::vector<std::uint8_t> alive;              // per element: 0 once eroded
   std::vector<double> element_mass;
+  std::vector<std::uint8_t> held;               // per node: 1 outside the active region (set_held), at rest
+
+  // The active region: the nodes flagged in `h` are held as they are, at
+  // rest; only the elements with a node that moves are updated (an element
+  // wholly held keeps its stress and stays out of the loop and the step).
+  // All 0: the whole mesh moves. Returns the kinetic energy the held nodes had.
+  double set_held(const std::vector<std::uint8_t>& h);
+  std::size_t computed_elements() const;         // updated each step
+  // Kicks that found a contact force on a held node, since the start.
+  std::size_t held_contacts() const { return held_contacts_; }
 
   // Element forces at the current positions and half-step velocities (also
   // updates the material), then dampers. Returns false on distortion, with why().
@@ -106,6 +116,10 @@ class FeBody {
     F[1] = fint_y_[a] + fdamp_[3 * a + 1] + fext_y[a] + fcon_y[a];
     F[2] = fint_z_[a] + fdamp_[3 * a + 2] + fext_z[a] + fcon_z[a];
   }
+  int lanes() const;                            // elements per block of the element loop
+  void refresh_blocks();                        // blocks_ from `held`
+  std::vector<std::int32_t> blocks_;            // element blocks the loop updates (all, without a region)
+  std::size_t held_contacts_ = 0;
   double stable_dt_ = 0;
   double damper_dt_ = 1e300;  // the dampers' own step limit (m / c at the stiffest node)
   double eroded_mass_ = 0;

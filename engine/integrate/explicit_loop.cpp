@@ -251,6 +251,14 @@ StepStatus ExplicitLoop::check_stability() const {
         return st;
       }
   }
+  const std::size_t held_hits =
+      (b_.particles ? b_.particles->held_contacts() : 0) + (b_.mesh ? b_.mesh->held_contacts() : 0);
+  if (held_hits > 0) {
+    st.ok = false;
+    st.reason = "a sphere touched the target outside the active region (held particles or nodes): give a larger "
+                "active_region_margin";
+    return st;
+  }
   const double vmax =
       opt_.max_speed_m_s > 0 ? opt_.max_speed_m_s : 20.0 * max_sphere_speed_ + model_.wave_speed(model_.rho0);
   const double fastest = b_.particles ? b_.particles->fastest_speed() : 0.0;
@@ -281,6 +289,17 @@ void ExplicitLoop::set_settling(double per_s, const std::vector<std::uint8_t>& d
   settling_rate_ = per_s;
   damped_ = damped;
   damped_.resize(b_.particles ? b_.particles->particles().n_real : 0, 0);
+}
+
+void ExplicitLoop::set_held(std::vector<std::uint8_t> particles, const std::vector<std::uint8_t>& nodes) {
+  double ke = 0;
+  if (b_.mesh) ke += b_.mesh->set_held(nodes);
+  if (b_.particles) {
+    if (b_.tie) b_.tie->hold_with_nodes(particles);
+    ke += b_.particles->set_held(particles);
+  }
+  own_energy_.settling += ke;
+  refresh_energy();
 }
 
 double ExplicitLoop::settling_kinetic_energy() const {

@@ -73,6 +73,12 @@ class ExplicitLoop {
   // Debris (failed or cut-off particles) is left to fly on. A rate of 0
   // switches it off.
   void set_settling(double per_s, const std::vector<std::uint8_t>& damped);
+  // The active region (the case driver's, scene/active_region.hpp): the
+  // particles and nodes flagged are held as they are, at rest, and drop out
+  // of the step; a tied particle is held when its nodes are. Their kinetic
+  // energy (what settling left) is booked as settling. A sphere that touches
+  // a held particle or node makes the step unstable: the region is too small.
+  void set_held(std::vector<std::uint8_t> particles, const std::vector<std::uint8_t>& nodes);
   // Checkpoint: the loop's clock, spheres, ledgers and settling, then its bodies'.
   void archive(StateArchive& a);
   double settling_kinetic_energy() const;  // of the damped particles and the mesh

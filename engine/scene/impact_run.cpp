@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "scene/active_region.hpp"
 #include "scene/impact_pattern.hpp"
 #include "scene/snapshot_builder.hpp"
 
@@ -119,6 +120,37 @@ void ImpactRun::launch_sphere() {
   b.vz = V * uz;
   current_ = loop().add_sphere(b);
   if (!started_) start();
+  hold_outside_active_region();
+}
+
+void ImpactRun::hold_outside_active_region() {
+  const double margin = spec_.model.sph.active_region_margin_radii;
+  if (margin < 0) return;
+  const RegionBox box = active_region_box(plan_, offsets_[current_].first, offsets_[current_].second, margin);
+  std::vector<std::uint8_t> particles, nodes;
+  std::size_t n_particles = 0, n_elements = 0;
+  if (model_.particles) {
+    const sph::Particles& p = model_.particles->particles();
+    particles = held_outside(box, p.x.data(), p.y.data(), p.n_real);
+    n_particles = p.n_real;
+  }
+  if (model_.mesh) {
+    nodes = held_outside(box, model_.mesh->x.data(), model_.mesh->y.data(), model_.mesh->nodes());
+    n_elements = model_.mesh->elements();
+  }
+  loop().set_held(std::move(particles), nodes);
+  const std::size_t moving = model_.particles ? model_.particles->moving_count() : 0;
+  const std::size_t computed = model_.mesh ? model_.mesh->computed_elements() : 0;
+  moving_fraction_sum_ += static_cast<double>(moving + computed) / static_cast<double>(n_particles + n_elements);
+  ++regions_;
+  if (current_ == 0) {
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "active region %.0f x %.0f um around each crater (margin %.3g contact radii): impact 1 steps %zu of "
+                  "%zu particles and %zu of %zu elements",
+                  1e6 * (box.x1 - box.x0), 1e6 * (box.y1 - box.y0), margin, moving, n_particles, computed, n_elements);
+    observer_.note(buf);
+  }
 }
 
 void ImpactRun::start() {
@@ -365,6 +397,12 @@ void ImpactRun::measure_end() {
       x_deepest = r_.crater_profile_x_m[i];
     }
   residual_stress_profile(v, x_deepest, r_.residual_depth_m, r_.residual_sigma_x_pa);
+  if (regions_ > 0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "active region: %.1f %% of the particles and elements stepped, mean over %d impacts; ",
+                  100.0 * moving_fraction_sum_ / regions_, regions_);
+    r_.diagnostics += buf;
+  }
   if (settles_ > 0) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "settled %d times, %.3g us in all; ", settles_, 1e6 * settled_time_);
@@ -521,6 +559,10 @@ void ImpactRun::archive(StateArchive& a) {
   a.field("settle_unfinished_ke", settle_unfinished_ke_);
   a.field("settles", settles_);
   a.field("floor_reached", floor_reached_);
+  if (spec_.model.sph.active_region_margin_radii >= 0) {  // (only then: older checkpoints keep loading)
+    a.field("moving_fraction_sum", moving_fraction_sum_);
+    a.field("regions", regions_);
+  }
   double wall = wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   a.field("wall_s", wall);
   if (!a.saving()) {

@@ -35,7 +35,7 @@ class ImpactRun {
 
   bool plan_scene();
   bool build_model();
-  void launch_sphere();
+  void launch_sphere();        // and, with an active region, holds what lies outside its box
   bool run_to_separation();
   bool settle();
   bool run_to_end_rule();
@@ -65,6 +65,7 @@ class ImpactRun {
   bool settled();             // true (and damping off) once at rest or at the bound
   void record_energy();
   void take_snapshot();
+  void hold_outside_active_region();  // the box of the sphere in flight (scene/active_region.hpp)
   TargetView view(const std::vector<std::uint8_t>& on_target) const;
   double lost_mass() const;   // failed particles + eroded elements, the whole target
   std::vector<std::uint8_t> on_target() const;
@@ -98,6 +99,8 @@ class ImpactRun {
   int settles_ = 0;
   double wall_before_ = 0;         // wall time of the run before a restore
   bool floor_reached_ = false;     // the crater reached the bottom of the deformable model (noted once)
+  double moving_fraction_sum_ = 0; // active region: the share of particles + elements stepped, summed over impacts
+  int regions_ = 0;
 };
 
 // The whole case (ImpactRun::run).

@@ -50,6 +50,13 @@ ScenePlan plan_scene(const CaseSpec& spec) {
   // one radius of margin, at least 3 spacings. (Half a radius let damage
   // reach the tied particles at 105 m/s in 4 of the 24 quick cases.)
   const double margin = std::max(3.0 * s, a);
+  {
+    // An oblique sphere pushes a lip ahead of it, past the ODE footprint (below).
+    const double lip = a * std::cos(spec.angle_deg * M_PI / 180.0);
+    plan.crater_centre_x_m = 0.5 * (crater.crater_x_min_m + crater.crater_x_max_m + lip);
+    plan.impact_half_width_x_m = 0.5 * (crater.crater_x_max_m - crater.crater_x_min_m + lip) + margin;
+    plan.impact_half_width_y_m = a + margin;
+  }
   if (fp.zone_half_width_m > 0) {
     plan.zone_half_width_x_m = plan.zone_half_width_y_m = whole_spacings(fp.zone_half_width_m, s);
   } else {

@@ -25,6 +25,11 @@ struct ScenePlan {
   double ode_contact_radius_m = 0;   // the ODE estimate the zone is sized from
   double ode_crater_depth_m = 0;
   double patch_side_m = 0;           // patch pattern: the side of the square of aim points (given or planned)
+  // One impact's crater as the zone rule sees it (scene/active_region.hpp):
+  // its centre from the aim point along x, and its half extents with the
+  // zone's margin (crater + lip + one contact radius), before the spread of aim points.
+  double crater_centre_x_m = 0;
+  double impact_half_width_x_m = 0, impact_half_width_y_m = 0;
   std::string summary;               // one line: what was sized and why
 };
 

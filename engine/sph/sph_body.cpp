@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -69,7 +70,32 @@ bool SphBody::initialize() {
   fas_.assign(3 * n, 0.0);
   fcon_.assign(3 * n, 0.0);
   rebuild_neighbours();  // also sizes C_ for real particles and ghosts
+  refresh_moving();
   return reordered_;
+}
+
+void SphBody::refresh_moving() {
+  moving_.clear();
+  moving_.reserve(p_.n_real);
+  for (std::size_t i = 0; i < p_.n_real; ++i)
+    if (!(p_.fixed[i] & kHeld)) moving_.push_back(static_cast<std::int32_t>(i));
+}
+
+double SphBody::set_held(const std::vector<std::uint8_t>& held) {
+  // A held particle would still take averaged damage from its moving neighbours.
+  if (damage_.on()) throw std::invalid_argument("SphBody: an active region needs local damage (damage_radius 0)");
+  double ke = 0;
+  for (std::size_t i = 0; i < p_.n_real; ++i) {
+    if (held.at(i) && !p_.mat.failed[i]) {  // debris is never held: it flies on
+      if (!(p_.fixed[i] & kTied)) ke += kinetic_energy_of(p_, i);
+      p_.fixed[i] |= kHeld;
+      p_.vx[i] = p_.vy[i] = p_.vz[i] = 0.0;
+    } else {
+      p_.fixed[i] &= static_cast<std::uint8_t>(~kHeld);
+    }
+  }
+  refresh_moving();
+  return ke;
 }
 
 void SphBody::store_stress() {
@@ -109,6 +135,7 @@ void SphBody::rebuild_neighbours() {
       ++reorders_;
       reordered_ = true;
       build_list();
+      refresh_moving();
     }
     sorted_spread_ = mean_pair_index_distance();
   }
@@ -234,8 +261,11 @@ void SphBody::compute_velocity_gradient() {
   double* pa = pair_as_.data();
   const std::uint8_t* failed = p_.mat.failed.data();
   const GradientConstants kc{W.inv_h, wr_scale, as_scale, as_on};
+  const std::int32_t* moving = moving_.data();  // held particles keep their pairs, L and C
+  const std::size_t n_moving = moving_.size();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t m = 0; m < n_moving; ++m) {
+    const std::size_t i = static_cast<std::size_t>(moving[m]);
     const std::size_t first = pair_begin(i);
     if (failed[i]) {  // eroded: no pairs, no deformation (it flies on ballistically)
       pair_end_[i] = first;
@@ -307,8 +337,11 @@ void SphBody::update_material(double dt) {
   const std::size_t n = p_.n_real;
   const bool as_on = opt_.artificial_stress > 0.0;
   double* local_damage = damage_.on() ? damage_.local_increments(n) : nullptr;
+  const std::int32_t* moving = moving_.data();  // a held particle keeps its state
+  const std::size_t n_moving = moving_.size();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t m = 0; m < n_moving; ++m) {
+    const std::size_t i = static_cast<std::size_t>(moving[m]);
     if (p_.mat.failed[i]) {  // eroded: its state is frozen
       if (local_damage) local_damage[i] = 0.0;
       continue;
@@ -353,7 +386,6 @@ void SphBody::update_material(double dt) {
 }
 
 void SphBody::compute_forces() {
-  const std::size_t n = p_.n_real;
   const double alpha = opt_.av_alpha, beta = opt_.av_beta, eta2 = 0.01 * h_ * h_, h = h_;
   const std::size_t n_all = p_.size();
   if (force_rec_.size() < kForceStride * n_all) force_rec_.resize(kForceStride * n_all);
@@ -374,8 +406,11 @@ void SphBody::compute_forces() {
   const double* pw = pair_w_.data();
   const double* pa = pair_as_.data();
   const ForceConstants fc{alpha, beta, eta2, h};
+  const std::int32_t* moving = moving_.data();  // a held particle is not moved: no force needed
+  const std::size_t n_moving = moving_.size();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t m = 0; m < n_moving; ++m) {
+    const std::size_t i = static_cast<std::size_t>(moving[m]);
     const double* ri = &rec[kForceStride * i];
     const double Vi = ri[force_rec::volume], mi = ri[force_rec::mass];
     // sum_j V_i V_j (P_i + P_j) g_ij = V_i (P_i sum_j V_j g_ij + sum_j V_j P_j g_ij), and so for
@@ -408,10 +443,15 @@ void SphBody::compute_forces() {
 ParticleWork SphBody::kick(double k) {
   const std::size_t n = p_.n_real;
   double w_av = 0, w_as = 0, w_con = 0;
-#pragma omp parallel for schedule(static) reduction(+ : w_av, w_as, w_con)
+  std::size_t held_hits = 0;
+#pragma omp parallel for schedule(static) reduction(+ : w_av, w_as, w_con, held_hits)
   for (std::size_t i = 0; i < n; ++i) {
-    const double ox = p_.vx[i], oy = p_.vy[i], oz = p_.vz[i];
     const std::uint8_t f = p_.fixed[i];  // prescribed components keep their value
+    if (f & kHeld) {  // at rest; a contact force here would do work nobody books
+      held_hits += (fcon_[3 * i] != 0.0) | (fcon_[3 * i + 1] != 0.0) | (fcon_[3 * i + 2] != 0.0);
+      continue;
+    }
+    const double ox = p_.vx[i], oy = p_.vy[i], oz = p_.vz[i];
     if (!(f & kFixX)) p_.vx[i] += k * p_.ax[i];
     if (!(f & kFixY)) p_.vy[i] += k * p_.ay[i];
     if (!(f & kFixZ)) p_.vz[i] += k * p_.az[i];
@@ -421,6 +461,7 @@ ParticleWork SphBody::kick(double k) {
     w_as += k * dot3(&fas_[3 * i], mv);
     w_con += k * dot3(&fcon_[3 * i], mv);
   }
+  held_contacts_ += held_hits;
   return {w_av, w_as, w_con};
 }
 
@@ -543,7 +584,10 @@ void SphBody::archive(StateArchive& a) {
   a.field("sorted_spread", sorted_spread_);
   a.field("fastest", fastest_);
   a.scope("");
-  if (!a.saving()) rebuild_list_as_last_built();
+  if (!a.saving()) {
+    rebuild_list_as_last_built();
+    refresh_moving();  // the kHeld flags came with the particles
+  }
 }
 
 void SphBody::rebuild_list_as_last_built() {

@@ -79,6 +79,16 @@ class SphBody {
   void compute_forces();        // accelerations of stress, viscosity and artificial stress
   double* contact_forces() { return fcon_.data(); }  // 3 per real particle, filled by the contact pass
 
+  // The active region: the intact particles flagged in `held` (one per real
+  // particle) are held as they are, at rest (kHeld): the passes above skip
+  // them, their neighbours read their stress and position. The others move.
+  // Returns the kinetic energy the held ones had (set to rest).
+  double set_held(const std::vector<std::uint8_t>& held);
+  std::size_t moving_count() const { return moving_.size(); }
+  // Kicks that found a contact force on a held particle (the sphere touched
+  // what the active region leaves out), since the start.
+  std::size_t held_contacts() const { return held_contacts_; }
+
   // v += k a on the free components; the work of each force part over the
   // kick, with the mean of the half-step velocities (exactly the kinetic
   // energy change of central difference), skipping tied particles (their
@@ -120,6 +130,7 @@ class SphBody {
 
  private:
   void rebuild_neighbours();  // sets reordered_
+  void refresh_moving();      // moving_ from the kHeld flags (after set_held, a reorder, a load)
   void rebuild_list_as_last_built();  // after a checkpoint is loaded
   void build_list();
   bool resort_by_cell(double cell);  // false if the order was already that
@@ -143,6 +154,8 @@ class SphBody {
   std::vector<double> fav_, fas_, fcon_;        // 3 per particle: viscous, artificial stress, contact forces
   std::vector<double> xb_, yb_, zb_;            // positions at the last list build
   std::vector<std::int32_t> order_, new_index_;  // cell reorder: new -> old, old -> new
+  std::vector<std::int32_t> moving_;            // real particles not held, in memory order
+  std::size_t held_contacts_ = 0;
   std::vector<double> scratch_;
   std::vector<std::uint8_t> scratch8_;
   std::vector<std::int32_t> scratch32_;
