@@ -8,6 +8,7 @@ add_executable(erosion_tests
   unit/test_steady_state.cpp
   unit/test_impact_pattern.cpp
   unit/test_checkpoint.cpp
+  unit/test_active_region.cpp
   unit/test_cfd_export.cpp
   unit/test_multi_fidelity.cpp
   unit/test_spec_expand.cpp
