@@ -35,6 +35,7 @@ import report_header as rh  # noqa: E402
 
 TOL = {"removed_mass": 0.05, "crater_depth": 0.05, "residual_sigma_x": 0.10}
 WHOLE = "default"
+NOISE = "noise"  # the whole patch again at +0.1 % speed (cases/steady/active-region-10-noise.json)
 
 
 def cases_of(run_dir):
@@ -79,6 +80,25 @@ def sigma_text(x):
     return "—" if x is None else f"{100 * x:.1f} %"
 
 
+def noise_of(runs_dir, whole):
+    """Per angle: the changes of the measures from the whole patch to the whole patch at +0.1 % speed."""
+    out = {}
+    if not (runs_dir / NOISE / "summary.json").is_file():
+        return out
+    for c in json.loads((runs_dir / NOISE / "summary.json").read_text())["cases"]:
+        w = next((x for (ang, _), x in whole.items() if ang == c["angle_deg"]), None)
+        if not w or c["status"] != "ok" or w["status"] != "ok":
+            continue
+        out[c["angle_deg"]] = {
+            "velocity_m_s": c["velocity_m_s"],
+            "d_removed": rel(c["removed_mass_mg"][-1], w["removed_mass_mg"][-1]),
+            "d_crater": rel(c["crater_depth_m"], w["crater_depth_m"]),
+            "d_sigma_profile": profile_change(runs_dir / NOISE, c, runs_dir / WHOLE, w),
+            "removed_per_impact_mg": c["removed_mass_mg"],
+            "code_version": c.get("code_version"), "file": rh.case_file(runs_dir / NOISE, c)}
+    return out
+
+
 def pct(x):
     return "—" if x is None else f"{100 * x:+.1f} %"
 
@@ -93,8 +113,10 @@ def main(argv):
     if not (runs_dir / WHOLE / "summary.json").is_file():
         print(f"report_active_region: {runs_dir / WHOLE}/summary.json: no whole-patch run", file=sys.stderr)
         return 2
-    names = sorted(p.name for p in runs_dir.iterdir() if p.name != WHOLE and (p / "summary.json").is_file())
+    names = sorted(p.name for p in runs_dir.iterdir()
+                   if p.name not in (WHOLE, NOISE) and (p / "summary.json").is_file())
     whole = cases_of(runs_dir / WHOLE)
+    noise = noise_of(runs_dir, whole)
     versions, files, rows = set(), [], []
     for c in whole.values():
         versions.add(c.get("code_version"))
@@ -124,12 +146,24 @@ def main(argv):
                 row["d_crater"] = rel(row["crater_depth_m"], row["whole_crater_depth_m"])
                 row["d_sigma_profile"] = profile_change(run, c, runs_dir / WHOLE, w)
                 row["saved"] = row["whole_wall_time_s"] / row["wall_time_s"]
-                checks = [abs(row["d_removed"]) <= TOL["removed_mass"], abs(row["d_crater"]) <= TOL["crater_depth"],
-                          row["d_sigma_profile"] is not None and row["d_sigma_profile"] <= TOL["residual_sigma_x"]]
-                row["verdict"] = "within" if all(checks) else "exceeds"
+                # beyond its tolerance and beyond the noise: exceeds; beyond the tolerance only: unresolved
+                nz = noise.get(point[0], {})
+                beyond, exceeded = [], []
+                for key, tol in (("d_removed", TOL["removed_mass"]), ("d_crater", TOL["crater_depth"]),
+                                 ("d_sigma_profile", TOL["residual_sigma_x"])):
+                    v = row[key]
+                    if v is None or abs(v) > tol:
+                        beyond.append(key)
+                        if v is None or nz.get(key) is None or abs(v) > abs(nz[key]):
+                            exceeded.append(key)
+                row["beyond_tolerance"], row["beyond_noise"] = beyond, exceeded
+                row["verdict"] = "exceeds" if exceeded else ("unresolved" if beyond else "within")
             else:
                 row["verdict"] = "not run"
             rows.append(row)
+    for nz in noise.values():
+        versions.add(nz["code_version"])
+        files.append(nz["file"])
     prov = rh.provenance(versions, files, "scripts/report_active_region.py")
 
     fig_dir = rh.REPO / "docs" / "figures" / "active-region"
@@ -141,6 +175,9 @@ def main(argv):
         ax = axes[0][j]
         ax.plot(range(1, len(w["removed_mass_mg"]) + 1), [1e3 * m for m in w["removed_mass_mg"]], "k-o",
                 label="whole patch")
+        if pt[0] in noise:
+            m = noise[pt[0]]["removed_per_impact_mg"]
+            ax.plot(range(1, len(m) + 1), [1e3 * v for v in m], "k--", label="whole patch, +0.1 % speed")
         for r in rows:
             if (r["angle_deg"], r["velocity_m_s"]) == pt and "removed_per_impact_mg" in r:
                 ax.plot(range(1, len(r["removed_per_impact_mg"]) + 1), [1e3 * m for m in r["removed_per_impact_mg"]],
@@ -194,6 +231,15 @@ def main(argv):
             f"| {100 * r['stepped_share']:.0f} % | {r['wall_time_s']:.0f} / {r['whole_wall_time_s']:.0f} "
             f"| {r['saved']:.2f} | {r['steps']} / {r['whole_steps']} "
             f"| {r['energy_balance_error']:.2g} / {r['whole_energy_balance_error']:.2g} | {r['verdict']} |")
+    if noise:
+        lines += ["", "Noise: the whole patch again at +0.1 % speed (`cases/steady/active-region-10-noise.json`, the "
+                  "same aim points but for the patch side's 0.04 % change): the change of each measure that ten "
+                  "impacts' chaos gives without any economy. A change beyond its tolerance but within this is "
+                  "*unresolved*; beyond both, *exceeds*.", "",
+                  "| point | Δ removed | Δ crater | Δ σ_x profile |", "|---|---|---|---|"]
+        for ang, nz in sorted(noise.items()):
+            lines.append(f"| {ang:g}°, {nz['velocity_m_s']:g} m/s | {pct(nz['d_removed'])} | {pct(nz['d_crater'])} "
+                         f"| {sigma_text(nz['d_sigma_profile'])} |")
     lines += ["", "Cumulative removed mass after each impact (µg):", "",
               "| run | point | " + " | ".join(str(k) for k in range(1, 11)) + " |",
               "|---|---|" + "---|" * 10]
@@ -201,6 +247,9 @@ def main(argv):
         w = whole[pt]
         lines.append(f"| whole patch | {pt[0]:g}°, {pt[1]:g} m/s | " +
                      " | ".join(f"{1e3 * m:.3g}" for m in w["removed_mass_mg"]) + " |")
+        if pt[0] in noise:
+            lines.append(f"| whole patch, +0.1 % speed | {pt[0]:g}°, {pt[1]:g} m/s | " +
+                         " | ".join(f"{1e3 * m:.3g}" for m in noise[pt[0]]["removed_per_impact_mg"]) + " |")
         for r in rows:
             if (r["angle_deg"], r["velocity_m_s"]) == pt and "removed_per_impact_mg" in r:
                 lines.append(f"| margin {r['margin_radii']:g} a | {pt[0]:g}°, {pt[1]:g} m/s | " +
@@ -215,8 +264,10 @@ def main(argv):
                   "surface point and at the minimum of the profile.)", ""]
         lines += [ln for ln in body[4:] if ln.strip() or True]
     Path(a.output).write_text("\n".join(lines).rstrip("\n") + "\n")
+    noise_json = {str(k): {kk: vv for kk, vv in v.items() if kk not in ("file",)} for k, v in noise.items()}
     Path(a.output).with_suffix(".json").write_text(json.dumps(
-        {"header": prov["header"], "tolerances": TOL, "rows": rows}, indent=1, sort_keys=True) + "\n")
+        {"header": prov["header"], "tolerances": TOL, "noise": noise_json, "rows": rows}, indent=1,
+        sort_keys=True) + "\n")
     print(f"report_active_region: wrote {a.output}, its .json and docs/figures/active-region/active-region.png")
     return 0
 
