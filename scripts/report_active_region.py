@@ -51,6 +51,46 @@ def profile(run_dir, case, key):
         return list(f[p["along"]][()]), list(f[p["value"]][()])
 
 
+def patch_layer_profile(run_dir, case):
+    """Mean residual sigma_x (sxx - p) of each initial particle layer under the patch, from the checkpoint
+    (the state at the last impact's separation): the intact particles created in the square of side the aim
+    points' extent across (y), centred on the patch. Layers by creation depth, so every run bins the same
+    particles. Returns (depths, means) or None when the case has no checkpoint."""
+    prefix = case["id"].rsplit("-", 1)[0]
+    found = sorted((run_dir / "checkpoints").glob(f"{prefix}-*.h5"))
+    if not found:
+        return None
+    with h5py.File(run_dir / case["case_file"], "r") as f:
+        oy = list(f["impacts/offset_y_m"][()])
+    half = 0.5 * (max(oy) - min(oy))
+    cy = 0.5 * (max(oy) + min(oy))
+    with h5py.File(found[0], "r") as f:
+        g = f["f64"]
+        x0, y0, z0 = g["sph:x0"][()], g["sph:y0"][()], g["sph:z0"][()]
+        sx = g["sph:mat_sxx"][()] - g["sph:mat_pressure"][()]
+        failed = f["u8"]["sph:mat_failed"][()]
+    spacing = case["model_size"].get("spacing_m") or 20e-6
+    layers = {}
+    for i in range(len(x0)):
+        if failed[i] or abs(x0[i]) > half or abs(y0[i] - cy) > half:
+            continue
+        k = math.floor(-z0[i] / spacing + 1e-6)  # the layer below the surface, 0 the top one
+        layers.setdefault(k, []).append(sx[i])
+    ks = sorted(layers)
+    return [k * spacing for k in ks], [sum(layers[k]) / len(layers[k]) for k in ks]
+
+
+def layer_change(a, b):
+    """max |mean_a - mean_b| over the layers of both, over max |mean_b|."""
+    if not a or not b:
+        return None
+    da, ma = a
+    db, mb = b
+    common = [(x, y) for d, y in zip(db, mb) for e, x in zip(da, ma) if abs(d - e) < 1e-9]
+    scale = max(abs(v) for v in mb)
+    return max(abs(x - y) for x, y in common) / scale if common and scale > 0 else None
+
+
 def stepped_share(case):
     m = re.search(r"active region: ([0-9.]+) % of the particles and elements stepped", case.get("diagnostics", ""))
     return float(m.group(1)) / 100 if m else 1.0
@@ -94,6 +134,8 @@ def noise_of(runs_dir, whole):
             "d_removed": rel(c["removed_mass_mg"][-1], w["removed_mass_mg"][-1]),
             "d_crater": rel(c["crater_depth_m"], w["crater_depth_m"]),
             "d_sigma_profile": profile_change(runs_dir / NOISE, c, runs_dir / WHOLE, w),
+            "d_sigma_layers": layer_change(patch_layer_profile(runs_dir / NOISE, c),
+                                           patch_layer_profile(runs_dir / WHOLE, w)),
             "removed_per_impact_mg": c["removed_mass_mg"],
             "code_version": c.get("code_version"), "file": rh.case_file(runs_dir / NOISE, c)}
     return out
@@ -145,12 +187,15 @@ def main(argv):
                 row["d_removed"] = rel(row["removed_mass_mg"], row["whole_removed_mass_mg"])
                 row["d_crater"] = rel(row["crater_depth_m"], row["whole_crater_depth_m"])
                 row["d_sigma_profile"] = profile_change(run, c, runs_dir / WHOLE, w)
+                row["d_sigma_layers"] = layer_change(patch_layer_profile(run, c), patch_layer_profile(runs_dir / WHOLE, w))
                 row["saved"] = row["whole_wall_time_s"] / row["wall_time_s"]
                 # beyond its tolerance and beyond the noise: exceeds; beyond the tolerance only: unresolved
                 nz = noise.get(point[0], {})
                 beyond, exceeded = [], []
+                # (The profile under the deepest point is reported, not judged: it is read wherever the
+                # deepest pit of ten random craters happens to be, which a change of the model moves.)
                 for key, tol in (("d_removed", TOL["removed_mass"]), ("d_crater", TOL["crater_depth"]),
-                                 ("d_sigma_profile", TOL["residual_sigma_x"])):
+                                 ("d_sigma_layers", TOL["residual_sigma_x"])):
                     v = row[key]
                     if v is None or abs(v) > tol:
                         beyond.append(key)
@@ -187,16 +232,22 @@ def main(argv):
         ax.set_title(f"{pt[0]:g}°, {pt[1]:g} m/s")
         ax.legend(fontsize=8)
         ax = axes[1][j]
-        d, s = profile(runs_dir / WHOLE, w, "residual_stress_profile")
-        ax.plot([v / 1e6 for v in s], [1e6 * x for x in d], "k-o", label="whole patch")
+        curves = [("whole patch", runs_dir / WHOLE, w, "k-o")]
+        nz = next((c for c in cases_of(runs_dir / NOISE).values() if c["angle_deg"] == pt[0]), None) \
+            if (runs_dir / NOISE / "summary.json").is_file() else None
+        if nz:
+            curves.append(("whole patch, +0.1 % speed", runs_dir / NOISE, nz, "k--"))
         for name in names:
             c = cases_of(runs_dir / name).get(pt)
             if c and c["status"] == "ok":
-                d, s = profile(runs_dir / name, c, "residual_stress_profile")
-                ax.plot([v / 1e6 for v in s], [1e6 * x for x in d], "-s", label=name)
+                curves.append((name, runs_dir / name, c, "-s"))
+        for label, run, c, style in curves:
+            lp = patch_layer_profile(run, c)
+            if lp:
+                ax.plot([v / 1e6 for v in lp[1]], [1e6 * x for x in lp[0]], style, label=label, markersize=4)
         ax.invert_yaxis()
-        ax.set_xlabel("residual σ_x (MPa)")
-        ax.set_ylabel("depth under the deepest point (µm)")
+        ax.set_xlabel("mean residual σ_x of the layer under the patch (MPa)")
+        ax.set_ylabel("initial depth of the particle layer (µm)")
         ax.legend(fontsize=8)
     fig.suptitle(f"Active region against the whole patch\n{prov['short']}", fontsize=9)
     fig.tight_layout()
@@ -213,21 +264,29 @@ def main(argv):
              f"a on each side, through the whole depth) and holds the rest as it is, its cut faces held.", "",
              f"Tolerances (the issue's): removed mass after the last impact ±{100 * TOL['removed_mass']:g} %, "
              f"crater depth ±{100 * TOL['crater_depth']:g} %, residual σ_x profile: the largest difference at any "
-             f"depth within {100 * TOL['residual_sigma_x']:g} % of the whole patch's largest |σ_x|.", "",
+             f"depth within {100 * TOL['residual_sigma_x']:g} % of the whole patch's largest |σ_x|. Two σ_x "
+             f"profiles: *under the deepest point*, the case's own output (the settled state, the column under "
+             f"the deepest point of the crater profile along y = 0), reported but not judged, because the deepest "
+             f"of ten random pits moves when anything changes and the profile is then read somewhere else; and "
+             f"*patch layers*, judged: the mean σ_x of each initial particle layer over the intact particles "
+             f"created in the square the aim points span, read from the case's checkpoint, i.e. at the last "
+             f"impact's separation, before the settling (the same particles in every run).", "",
+             "Verdict: *within* if removed mass, crater and patch layers are within their tolerances; "
+             "*unresolved* if one is beyond its tolerance but not beyond the noise below; *exceeds* otherwise.", "",
              "| margin | point | removed µg (region / whole) | Δ removed | crater µm (region / whole) | Δ crater "
-             "| Δ σ_x profile | stepped share | wall s (region / whole) | saved × | steps (region / whole) "
+             "| Δ σ_x under the deepest point | Δ σ_x patch layers | stepped share | wall s (region / whole) | saved × | steps (region / whole) "
              "| energy error (region / whole) | verdict |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         pt = f"{r['angle_deg']:g}°, {r['velocity_m_s']:g} m/s"
         if r["verdict"] == "not run":
             lines.append(f"| {r['margin_radii']:g} a | {pt} | status {r['status']} / {r['whole_status']} "
-                         f"| | | | | | | | | | not run |")
+                         f"| | | | | | | | | | | not run |")
             continue
         lines.append(
             f"| {r['margin_radii']:g} a | {pt} | {1e3 * r['removed_mass_mg']:.3g} / {1e3 * r['whole_removed_mass_mg']:.3g} "
             f"| {pct(r['d_removed'])} | {1e6 * r['crater_depth_m']:.1f} / {1e6 * r['whole_crater_depth_m']:.1f} "
-            f"| {pct(r['d_crater'])} | {sigma_text(r['d_sigma_profile'])} "
+            f"| {pct(r['d_crater'])} | {sigma_text(r['d_sigma_profile'])} | {sigma_text(r['d_sigma_layers'])} "
             f"| {100 * r['stepped_share']:.0f} % | {r['wall_time_s']:.0f} / {r['whole_wall_time_s']:.0f} "
             f"| {r['saved']:.2f} | {r['steps']} / {r['whole_steps']} "
             f"| {r['energy_balance_error']:.2g} / {r['whole_energy_balance_error']:.2g} | {r['verdict']} |")
@@ -236,10 +295,10 @@ def main(argv):
                   "same aim points but for the patch side's 0.04 % change): the change of each measure that ten "
                   "impacts' chaos gives without any economy. A change beyond its tolerance but within this is "
                   "*unresolved*; beyond both, *exceeds*.", "",
-                  "| point | Δ removed | Δ crater | Δ σ_x profile |", "|---|---|---|---|"]
+                  "| point | Δ removed | Δ crater | Δ σ_x under the deepest point | Δ σ_x patch layers |", "|---|---|---|---|---|"]
         for ang, nz in sorted(noise.items()):
             lines.append(f"| {ang:g}°, {nz['velocity_m_s']:g} m/s | {pct(nz['d_removed'])} | {pct(nz['d_crater'])} "
-                         f"| {sigma_text(nz['d_sigma_profile'])} |")
+                         f"| {sigma_text(nz['d_sigma_profile'])} | {sigma_text(nz['d_sigma_layers'])} |")
     lines += ["", "Cumulative removed mass after each impact (µg):", "",
               "| run | point | " + " | ".join(str(k) for k in range(1, 11)) + " |",
               "|---|---|" + "---|" * 10]
@@ -254,7 +313,7 @@ def main(argv):
             if (r["angle_deg"], r["velocity_m_s"]) == pt and "removed_per_impact_mg" in r:
                 lines.append(f"| margin {r['margin_radii']:g} a | {pt[0]:g}°, {pt[1]:g} m/s | " +
                              " | ".join(f"{1e3 * m:.3g}" for m in r["removed_per_impact_mg"]) + " |")
-    lines += ["", "![removed mass per impact and residual σ_x profiles](../figures/active-region/active-region.png)",
+    lines += ["", "![removed mass per impact, and the mean σ_x of each particle layer under the patch at the last separation](../figures/active-region/active-region.png)",
               ""]
     economy_md = out_dir / "economy.md"
     if economy_md.is_file():
