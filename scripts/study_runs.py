@@ -157,13 +157,15 @@ def model_params(tier, spacing_m, extra, sph_rule):
 
 
 def study_spec(base, name, description, grid, tier, params, impacts=None):
-    """A sweep spec: the base spec's target, erodent and impacts, our grid and model."""
+    """A sweep spec: the base spec's target, erodent, impacts and rate measure, our grid and model."""
     spec = {"name": name, "description": description,
             "target": base["target"], "erodent": base["erodent"],
             "impacts": impacts if impacts is not None else base.get("impacts", {"count": 5, "pattern": "same-point"}),
             "grid": grid,
             "model": {"tier": tier, **({"params": params} if params else {})},
             "output": {"plots": False}}
+    if "rate" in base:  # the base's measure of removed mass (and steady state), not the default's
+        spec["rate"] = base["rate"]
     return spec
 
 

@@ -14,6 +14,11 @@ void NeighbourList::bin(const double* x, const double* y, const double* z, std::
     lo_[1] = std::min(lo_[1], y[i]); hi_[1] = std::max(hi_[1], y[i]);
     lo_[2] = std::min(lo_[2], z[i]); hi_[2] = std::max(hi_[2], z[i]);
   }
+  if (limited_)
+    for (int d = 0; d < 3; ++d) {
+      lo_[d] = std::max(lo_[d], limit_lo_[d]);
+      hi_[d] = std::max(lo_[d], std::min(hi_[d], limit_hi_[d]));
+    }
   // Cells at least `radius` wide (so 27 cells cover the search sphere), and
   // wider when stray particles would make the grid much larger than N.
   double cell = radius;

@@ -69,6 +69,26 @@ bool SphBody::initialize() {
   fav_.assign(3 * n, 0.0);
   fas_.assign(3 * n, 0.0);
   fcon_.assign(3 * n, 0.0);
+  // The neighbour grid spans the target with a margin (its lips, a crater's
+  // flow), not the debris that flies off it.
+  if (n > 0) {
+    double lo[3] = {p_.x[0], p_.y[0], p_.z[0]}, hi[3] = {p_.x[0], p_.y[0], p_.z[0]};
+    for (std::size_t i = 1; i < n; ++i) {
+      const double q[3] = {p_.x[i], p_.y[i], p_.z[i]};
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::min(lo[d], q[d]);
+        hi[d] = std::max(hi[d], q[d]);
+      }
+    }
+    if (opt_.symmetry_y) lo[1] = std::min(lo[1], -hi[1]);  // the mirror ghosts
+    const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    const double margin = std::max(0.25 * extent, 20.0 * h_);
+    for (int d = 0; d < 3; ++d) {
+      lo[d] -= margin;
+      hi[d] += margin;
+    }
+    list_.limit_grid(lo, hi);
+  }
   rebuild_neighbours();  // also sizes C_ for real particles and ghosts
   refresh_moving();
   return reordered_;
