@@ -427,3 +427,46 @@ TEST_CASE("The AVX2 pair sums give the same bits as the portable ones", "[sph]")
   CHECK(portable->dt() == wide->dt());
   CHECK(portable->spheres()[0].z == wide->spheres()[0].z);
 }
+
+TEST_CASE("Neighbour list on a limited grid: debris far outside falls into the boundary cells, the pairs stay exact",
+          "[sph]") {
+  // A 10^3 lattice of spacing 1 and a few points far off (debris): with the
+  // grid limited to the lattice plus a margin, every point's neighbours are
+  // exactly those a brute-force search finds; the grid's cells are not
+  // stretched by the debris.
+  std::vector<double> x, y, z;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 10; ++k) {
+        x.push_back(i + 0.01 * j);
+        y.push_back(j);
+        z.push_back(-k);
+      }
+  const double far[][3] = {{500, 3, -4}, {-300, -200, 40}, {9.5, 9.5, 1.2}, {4, 12.1, -3}, {500.4, 3.2, -4.1}};
+  for (const auto& p : far) {
+    x.push_back(p[0]);
+    y.push_back(p[1]);
+    z.push_back(p[2]);
+  }
+  const std::size_t n = x.size();
+  const double radius = 1.6;
+  sph::NeighbourList list;
+  const double lo[3] = {-2, -2, -11}, hi[3] = {11, 11, 2};
+  list.limit_grid(lo, hi);
+  list.build(x.data(), y.data(), z.data(), n, n, radius);
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<std::int32_t> got(list.index() + list.begin(i), list.index() + list.end(i)), want;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+      if (j != i && dx * dx + dy * dy + dz * dz < radius * radius) want.push_back(static_cast<std::int32_t>(j));
+    }
+    std::sort(got.begin(), got.end());
+    INFO("point " << i);
+    REQUIRE(got == want);
+    pairs += got.size();
+  }
+  CHECK(pairs > 10000);
+  // The two far points near each other find each other; the far ones none of the lattice.
+  CHECK(list.end(n - 1) - list.begin(n - 1) == 1);
+}
