@@ -132,6 +132,10 @@ void ImpactRun::hold_outside_active_region() {
   if (model_.particles) {
     const sph::Particles& p = model_.particles->particles();
     particles = held_outside(box, p.x.data(), p.y.data(), p.n_real);
+    // Debris is never held: a piece cut off from the target may lie anywhere
+    // on the sphere's path, and the sphere must be able to push it away.
+    const std::vector<std::uint8_t> attached = on_target();
+    for (std::size_t i = 0; i < p.n_real; ++i) particles[i] = particles[i] && attached[i];
     n_particles = p.n_real;
   }
   if (model_.mesh) {

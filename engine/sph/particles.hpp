@@ -12,7 +12,8 @@ namespace erosion::sph {
 
 constexpr std::uint8_t kFixX = 1, kFixY = 2, kFixZ = 4, kFixAll = 7;
 constexpr std::uint8_t kTied = 8;  // with kFixAll: tied to the mesh (coupling/tie.hpp), its velocity is its nodes'
-// Held outside the active region (SphBody::set_held): not moved, its state
+// Held outside the active region (SphBody::set_held; the case driver holds
+// only particles attached to the target, never debris): not moved, its state
 // kept as it is; its neighbours see it at rest with its stress.
 constexpr std::uint8_t kHeld = 16;
 
