@@ -112,16 +112,20 @@ def main(argv):
 
     # Per case.
     lines += ["## Every case", "",
-              "| case | incubation (impacts) | steady rate mg/g | 95 % interval | status | settles at | "
-              "slope over all impacts mg/g | removed µg after the last impact | wall min |",
-              "|---|---|---|---|---|---|---|---|---|"]
+              "| case | case status | incubation (impacts) | steady rate mg/g | 95 % interval | steady status "
+              "| settles at | slope over all impacts mg/g | removed µg after the last impact | wall min |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
     for c in sorted(cases, key=lambda c: (c["angle_deg"], c["velocity_m_s"], c.get("replicate", 1))):
         ss = c.get("steady_state") or {}
-        lines.append(f"| {c['id']} | {fmt(ss.get('incubation_impacts'), '{:g}')} | {fmt(ss.get('rate_mg_per_g'))} "
+        lines.append(f"| {c['id']} | {c['status']} | {fmt(ss.get('incubation_impacts'), '{:g}')} "
+                     f"| {fmt(ss.get('rate_mg_per_g'))} "
                      f"| {interval(ss.get('ci95_low'), ss.get('ci95_high'))} | {ss.get('status', '—')} "
                      f"| {fmt(ss.get('settled_at_impacts'), '{:g}')} | {fmt(c.get('erosion_rate_mg_per_g'))} "
                      f"| {fmt(1e3 * c['removed_mass_mg'][-1] if c.get('removed_mass_mg') else None)} "
                      f"| {c['wall_time_s'] / 60:.1f} |")
+    for c in cases:
+        if c["status"] != "ok":
+            lines += ["", f"`{c['id']}` is {c['status']}: {c.get('diagnostics', '').strip()}"]
     lines += ["", "*settles at*: the smallest impact count from which the rate measured on the first n impacts "
               "(n = 10, 15, 20) stays inside the final interval; none when it never does within the run.", ""]
 
@@ -163,6 +167,10 @@ def main(argv):
                      f"| {interval(f.get('ci95_low'), f.get('ci95_high'))} | {f.get('points', 0)} | {left} "
                      f"| {n5[0] + ' (' + n5[1] + ')' if n5 else '—'} | {REFERENCE_N} "
                      f"| {EXPERIMENT_N_30 if key == 30.0 else '—'} |")
+    if not fits:
+        lines.append("| — | no fit: the parts that ran have one speed per angle | | | | "
+                     f"{five_fits[30.0][0] + ' (' + five_fits[30.0][1] + ') at 30°' if 30.0 in five_fits else '—'} "
+                     f"| {REFERENCE_N} | {EXPERIMENT_N_30} at 30° |")
     lines += ["", "Parts and their full reports: " + ", ".join(
         f"`{rh.repo_path(r)}` → `docs/studies/{n}.md`" for n, r, _, _ in parts) + " (scripts/report-study).", ""]
     out = Path(a.output)
