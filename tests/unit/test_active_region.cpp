@@ -9,49 +9,28 @@
 #include <cmath>
 #include <memory>
 
+#include "patch_case.hpp"
 #include "scene/active_region.hpp"
 #include "scene/impact_run.hpp"
-#include "sweeps/material_json.hpp"
 
 using namespace erosion;
+using erosion::testing::MemoryObserver;
 
 namespace {
 
-// Rigid 500 um steel spheres at 60 deg, 105 m/s on random points of a
-// 300 um patch, sph-fe at 80 um (about a second per impact).
+// The shared small patch case (patch_case.hpp) with an active region; < 0: none.
 CaseSpec small_patch_case(int impacts, double margin_radii) {
-  CaseSpec c;
-  c.id = "active-region-test";
-  c.angle_deg = 60;
-  c.velocity_m_s = 105;
-  c.material = load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json");
-  c.erodent.diameter_m = 500e-6;
-  c.erodent.density_kg_m3 = 7890;
-  c.impacts.count = impacts;
-  c.impacts.pattern = ImpactPattern::patch;
-  c.impacts.patch_side_m = 300e-6;
-  c.impacts.seed = 11;
-  c.model.tier = Tier::sph_fe;
-  c.model.sph.spacing_m = 80e-6;
-  c.model.fe.clearance = WaveClearance::contact;
+  CaseSpec c = testing::small_patch_case(impacts);
   c.model.sph.active_region_margin_radii = margin_radii;
   return c;
 }
 
-struct MemoryObserver : Observer {
-  std::vector<std::shared_ptr<StateArchive>> saved;
-  std::shared_ptr<StateArchive> offer;
-  bool wants_checkpoints() const override { return true; }
-  void save_checkpoint(const StateArchive& a) override { saved.push_back(std::make_shared<StateArchive>(a)); }
-  bool load_checkpoint(StateArchive& a) override {
-    if (!offer) return false;
-    a.f64 = offer->f64;
-    a.u8 = offer->u8;
-    a.i32 = offer->i32;
-    a.i64 = offer->i64;
-    return true;
-  }
-};
+// Planned, built and the first sphere launched (its region held), ready to run to separation.
+bool launched(ImpactRun& run) {
+  if (!run.plan_scene() || !run.build_model()) return false;
+  run.launch_sphere();
+  return true;
+}
 
 void require_same(const CaseResult& a, const CaseResult& b) {
   REQUIRE(a.status == CaseStatus::ok);
@@ -92,9 +71,7 @@ TEST_CASE("Active region: what lies outside the box is held to the bit while an 
   const CaseSpec spec = small_patch_case(1, 0.0);
   Observer quiet;
   ImpactRun run(spec, quiet);
-  REQUIRE(run.plan_scene());
-  REQUIRE(run.build_model());
-  run.launch_sphere();
+  REQUIRE(launched(run));
   const sph::Particles& p = run.model().particles->particles();
   const fe::FeBody& mesh = *run.model().mesh;
   std::size_t held_particles = 0, held_nodes = 0;
@@ -155,9 +132,7 @@ TEST_CASE("Active region: a sphere touching what is held makes the case unstable
   const CaseSpec spec = small_patch_case(1, 0.0);
   Observer quiet;
   ImpactRun run(spec, quiet);
-  REQUIRE(run.plan_scene());
-  REQUIRE(run.build_model());
-  run.launch_sphere();
+  REQUIRE(launched(run));
   const std::size_t n = run.model().particles->particles().n_real, nodes = run.model().mesh->nodes();
   run.loop().set_held(std::vector<std::uint8_t>(n, 1), std::vector<std::uint8_t>(nodes, 1));  // all of it
   CHECK_FALSE(run.run_to_separation());
