@@ -100,4 +100,12 @@ void Tie::hold_with_nodes(std::vector<std::uint8_t>& held_particles) const {
   }
 }
 
+std::vector<std::int32_t> Tie::nodes() const {
+  std::vector<std::int32_t> out;
+  for (const auto& face : tie_nodes_) out.insert(out.end(), face.begin(), face.end());
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 }  // namespace erosion::coupling

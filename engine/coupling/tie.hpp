@@ -32,6 +32,7 @@ class Tie {
   // (inside its extent); marks them kFixAll | kTied. Returns how many.
   std::size_t tie(sph::Particles& p, double reach);
   std::size_t tied() const { return tied_.size(); }
+  std::vector<std::int32_t> nodes() const;  // the mesh nodes that carry tied particles
 
   // After the nodes' kick by k: each tied particle takes its nodes' velocity;
   // the work its own forces (3 per real particle) did over the kick is booked.

@@ -71,7 +71,8 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
   corner_force_.assign(24 * E, 0.0);
   hg_power_.assign(E, 0.0);
   q_power_.assign(E, 0.0);
-  if (opt_.hourglass_form == HourglassForm::stiffness) hg_force_.assign(12 * E, 0.0);
+  if (opt_.hourglass_form == HourglassForm::stiffness || subcycled()) hg_force_.assign(12 * E, 0.0);
+  if (subcycled()) q_last_.assign(E, 0.0);
   live_elements.assign(n, 0);
   double dt = 1e300;
   for (std::size_t e = 0; e < E; ++e) {
@@ -131,6 +132,21 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
     for (int d = 0; d < 3; ++d)
       if (damp_c_[3 * a + d] > 0) damper_dt_ = std::min(damper_dt_, mass[a] / damp_c_[3 * a + d]);
   stable_dt_ = std::min(stable_dt_, damper_dt_);
+  all_elements_.resize(E);
+  for (std::size_t e = 0; e < E; ++e) all_elements_[e] = static_cast<std::int32_t>(e);
+  if (subcycled()) {  // all at level 0 until the first kick assigns the levels
+    const std::size_t levels = static_cast<std::size_t>(opt_.subcycle_levels) + 1;
+    node_level_.assign(n, 0);
+    element_level_.assign(E, 0);
+    pinned_.assign(n, 0);
+    touched_.assign(n, 0);
+    element_dt_.assign(E, 1e300);
+    node_kick_time_.assign(n, 0.0);
+    level_time_.assign(levels, 0.0);
+    level_dt_.assign(levels, 1e300);
+    level_damper_dt_.assign(levels, 1e300);
+    level_dt_[0] = stable_dt_;
+  }
   refresh_blocks();
 }
 
@@ -140,6 +156,7 @@ int FeBody::lanes() const {
 }
 
 void FeBody::refresh_blocks() {
+  if (subcycled()) refresh_level_lists();
   const std::size_t E = elements(), L = static_cast<std::size_t>(lanes());
   const std::size_t nblocks = (E + L - 1) / L;
   blocks_.clear();
@@ -182,18 +199,17 @@ double FeBody::set_held(const std::vector<std::uint8_t>& h) {
 // step. Distortion goes to the shared flags (the lowest element number wins,
 // so the report does not depend on the threads).
 template <int N>
-void FeBody::update_element_block(std::size_t blk, double dt, double& best_dt, int& erode_count,
-                                  ElementFlags& flags) {
+void FeBody::update_element_block(const std::int32_t* ids, std::size_t count, double dt, double& best_dt,
+                                  int& erode_count, ElementFlags& flags) {
   typedef typename LanesOf<N>::type Lanes;
-  const std::size_t E = elements();
   const double hg = opt_.hourglass, q1 = opt_.bulk_q1, q2 = opt_.bulk_q2, min_ratio = opt_.min_volume_ratio;
   const std::int32_t* conn = mesh_.conn.data();
   // Lanes past the last element repeat it, inactive (nothing written).
   std::size_t el[N];
   bool active[N], any = false;
   for (int l = 0; l < N; ++l) {
-    el[l] = std::min(N * blk + l, E - 1);
-    active[l] = N * blk + l < E && alive[el[l]];
+    el[l] = static_cast<std::size_t>(ids[std::min<std::size_t>(l, count - 1)]);
+    active[l] = static_cast<std::size_t>(l) < count && alive[el[l]];
     any |= active[l];
   }
   if (!any) return;
@@ -275,13 +291,18 @@ void FeBody::update_element_block(std::size_t blk, double dt, double& best_dt, i
   // (their eq. for the normalised gamma / sqrt 8; lambda + 2 mu = the wave
   // modulus), kept in the global frame (small rotations in the mesh).
   const bool stiff = opt_.hourglass_form == HourglassForm::stiffness;
+  // Subcycled, the work of the viscous forces is booked at the mean of the
+  // last and the new force (the trapezoid, as the stiffness form's): the new
+  // force alone times the step over-counts where the step is long (a free
+  // nested block: +1.5 % of its energy over 8000 steps at 4 levels).
+  const bool trapezoid = subcycled();
   const Lanes coef = 0.25 * hg * rho * c * ell * ell;
   Lanes kdt{};
   Lanes hq[4][3] = {};
-  if (stiff) {
+  if (stiff || trapezoid) {
     Lanes bb{};
     for (int a = 0; a < 8; ++a) bb += gx[a] * gx[a] + gy[a] * gy[a] + gz[a] * gz[a];
-    kdt = (dt * hg * model_.wave_modulus() / 24.0) * bb * inv_v;
+    if (stiff) kdt = (dt * hg * model_.wave_modulus() / 24.0) * bb * inv_v;
     for (int l = 0; l < N; ++l)
       for (int m = 0; m < 4; ++m)
         for (int i = 0; i < 3; ++i) hq[m][i][l] = hg_force_[12 * el[l] + 3 * m + i];
@@ -315,7 +336,12 @@ void FeBody::update_element_block(std::size_t blk, double dt, double& best_dt, i
         fy[a] -= coef * gam[a] * qy;
         fz[a] -= coef * gam[a] * qz;
       }
-      power += coef * (qx * qx + qy * qy + qz * qz);
+      if (trapezoid) {
+        power += 0.5 * ((hq[m][0] + coef * qx) * qx + (hq[m][1] + coef * qy) * qy + (hq[m][2] + coef * qz) * qz);
+        hq[m][0] = coef * qx; hq[m][1] = coef * qy; hq[m][2] = coef * qz;
+      } else {
+        power += coef * (qx * qx + qy * qy + qz * qz);
+      }
     }
   }
   // Element step: the critical length over the speed, with the bulk viscosity's share.
@@ -328,11 +354,16 @@ void FeBody::update_element_block(std::size_t blk, double dt, double& best_dt, i
     double* f = &corner_force_[24 * e];
     for (int a = 0; a < 8; ++a) { f[3 * a] = fx[a][l]; f[3 * a + 1] = fy[a][l]; f[3 * a + 2] = fz[a][l]; }
     hg_power_[e] = power[l];
-    if (stiff)
+    if (stiff || trapezoid)
       for (int m = 0; m < 4; ++m)
         for (int i = 0; i < 3; ++i) hg_force_[12 * e + 3 * m + i] = hq[m][i][l];
     edge_[e] = ell[l];
-    q_power_[e] = -q[l] * V[l] * trD[l];
+    if (trapezoid) {
+      q_power_[e] = -0.5 * (q_last_[e] + q[l]) * V[l] * trD[l];
+      q_last_[e] = q[l];
+    } else {
+      q_power_[e] = -q[l] * V[l] * trD[l];
+    }
     if (lc[l] < opt_.min_length_ratio * length0_[e]) {
 #pragma omp critical(fe_bad_element)
       if (flags.crushed < 0 || static_cast<long>(e) < flags.crushed) {
@@ -340,70 +371,60 @@ void FeBody::update_element_block(std::size_t blk, double dt, double& best_dt, i
         flags.crushed_ratio = lc[l] / length0_[e];
       }
     }
-    best_dt = std::min(best_dt, lc[l] / (Q[l] + std::sqrt(root[l])));
+    const double step = lc[l] / (Q[l] + std::sqrt(root[l]));
+    if (!element_dt_.empty()) element_dt_[e] = step;
+    best_dt = std::min(best_dt, step);
   }
 }
 
 // The same block four elements wide, compiled for AVX2 (no FMA, so the same
 // roundings as the two-lane SSE2 block: the same bits); chosen at run time
 // where the processor has it.
-__attribute__((target("avx2"), flatten)) void FeBody::update_element_block_avx2(std::size_t blk, double dt,
+__attribute__((target("avx2"), flatten)) void FeBody::update_element_block_avx2(const std::int32_t* ids,
+                                                                                 std::size_t count, double dt,
                                                                                  double& best_dt, int& erode_count,
                                                                                  ElementFlags& flags) {
-  update_element_block<4>(blk, dt, best_dt, erode_count, flags);
+  update_element_block<4>(ids, count, dt, best_dt, erode_count, flags);
 }
 
-bool FeBody::compute_forces(double dt, double time) {
-  const std::size_t E = elements(), n = nodes();
+bool FeBody::distortion(const ElementFlags& flags, double time) {
+  if (flags.bad >= 0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "element %ld %s (V/V0 = %.3g) at t = %.4g s", flags.bad,
+                  flags.bad_ratio <= 0 ? "inverted" : "collapsed", flags.bad_ratio, time);
+    why_ = buf;
+    return true;
+  }
+  if (flags.crushed >= 0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "element %ld crushed (critical length %.3g of its initial) at t = %.4g s",
+                  flags.crushed, flags.crushed_ratio, time);
+    why_ = buf;
+    return true;
+  }
+  return false;
+}
+
+void FeBody::erode_failed(int erode_count) {
+  if (erode_count == 0) return;
   const std::int32_t* conn = mesh_.conn.data();
-  const int lanes = this->lanes();
-  double best_dt = 1e300;
-  int erode_count = 0;
-  ElementFlags flags;
-  const std::int32_t* block_list = blocks_.data();  // all blocks, or those of the active region
-  const std::size_t blocks = blocks_.size();
-#pragma omp parallel for schedule(static) reduction(min : best_dt) reduction(+ : erode_count)
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const std::size_t blk = static_cast<std::size_t>(block_list[b]);
-    if (lanes == 4)
-      update_element_block_avx2(blk, dt, best_dt, erode_count, flags);
-    else
-      update_element_block<2>(blk, dt, best_dt, erode_count, flags);
-  }
-  const long bad = flags.bad, crushed = flags.crushed;
-  const double bad_ratio = flags.bad_ratio, crushed_ratio = flags.crushed_ratio;
-  if (bad >= 0) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "element %ld %s (V/V0 = %.3g) at t = %.4g s", bad,
-                  bad_ratio <= 0 ? "inverted" : "collapsed", bad_ratio, time);
-    why_ = buf;
-    return false;
-  }
-  if (crushed >= 0) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "element %ld crushed (critical length %.3g of its initial) at t = %.4g s", crushed,
-                  crushed_ratio, time);
-    why_ = buf;
-    return false;
-  }
-  if (erode_count > 0)
-    for (std::size_t e = 0; e < E; ++e)
-      if (alive[e] && mat.failed[e]) {  // failed: removed, its mass counted as lost
-        alive[e] = 0;
-        std::fill(&corner_force_[24 * e], &corner_force_[24 * e] + 24, 0.0);
-        if (!hg_force_.empty()) std::fill(&hg_force_[12 * e], &hg_force_[12 * e] + 12, 0.0);
-        hg_power_[e] = q_power_[e] = 0;
-        energy_.eroded += element_mass[e] * mat.energy[e];
-        eroded_mass_ += element_mass[e];
-        for (int a = 0; a < 8; ++a) --live_elements[conn[8 * e + a]];
-      }
-  double hg_sum = 0, q_sum = 0;
-#pragma omp parallel for schedule(static) reduction(+ : hg_sum, q_sum)
-  for (std::size_t e = 0; e < E; ++e) { hg_sum += hg_power_[e]; q_sum += q_power_[e]; }
-  energy_.hourglass += hg_sum * dt;
-  energy_.viscous += q_sum * dt;
+  for (std::size_t e = 0; e < elements(); ++e)
+    if (alive[e] && mat.failed[e]) {  // failed: removed, its mass counted as lost
+      alive[e] = 0;
+      std::fill(&corner_force_[24 * e], &corner_force_[24 * e] + 24, 0.0);
+      if (!hg_force_.empty()) std::fill(&hg_force_[12 * e], &hg_force_[12 * e] + 12, 0.0);
+      hg_power_[e] = q_power_[e] = 0;
+      if (!q_last_.empty()) q_last_[e] = 0;
+      energy_.eroded += element_mass[e] * mat.energy[e];
+      eroded_mass_ += element_mass[e];
+      for (int a = 0; a < 8; ++a) --live_elements[conn[8 * e + a]];
+    }
+}
+
+void FeBody::gather_node_forces(const std::int32_t* list, std::size_t count) {
 #pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t a = list ? static_cast<std::size_t>(list[i]) : i;
     double fx = 0, fy = 0, fz = 0;
     for (std::int32_t c = node_start_[a]; c < node_start_[a + 1]; ++c) {
       const double* f = &corner_force_[3 * node_corner_[c]];
@@ -414,8 +435,285 @@ bool FeBody::compute_forces(double dt, double time) {
     fdamp_[3 * a + 1] = -damp_c_[3 * a + 1] * vy[a];
     fdamp_[3 * a + 2] = -damp_c_[3 * a + 2] * vz[a];
   }
+}
+
+bool FeBody::compute_forces(double dt, double time) {
+  if (subcycled()) return compute_forces_subcycled(dt, time);
+  const std::size_t E = elements();
+  const int lanes = this->lanes();
+  double best_dt = 1e300;
+  int erode_count = 0;
+  ElementFlags flags;
+  const std::int32_t* block_list = blocks_.data();  // all blocks, or those of the active region
+  const std::size_t blocks = blocks_.size();
+  const std::int32_t* ids = all_elements_.data();
+#pragma omp parallel for schedule(static) reduction(min : best_dt) reduction(+ : erode_count)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t first = static_cast<std::size_t>(block_list[b]) * lanes;
+    const std::size_t count = std::min<std::size_t>(lanes, E - first);
+    if (lanes == 4)
+      update_element_block_avx2(ids + first, count, dt, best_dt, erode_count, flags);
+    else
+      update_element_block<2>(ids + first, count, dt, best_dt, erode_count, flags);
+  }
+  element_updates_ += static_cast<double>(computed_elements());
+  if (distortion(flags, time)) return false;
+  erode_failed(erode_count);
+  double hg_sum = 0, q_sum = 0;
+#pragma omp parallel for schedule(static) reduction(+ : hg_sum, q_sum)
+  for (std::size_t e = 0; e < E; ++e) { hg_sum += hg_power_[e]; q_sum += q_power_[e]; }
+  energy_.hourglass += hg_sum * dt;
+  energy_.viscous += q_sum * dt;
+  gather_node_forces(nullptr, nodes());
   stable_dt_ = std::min(opt_.cfl * best_dt, damper_dt_);
   return true;
+}
+
+// ---- Subcycling -------------------------------------------------------
+
+int FeBody::due_level(long step) const {
+  const int top = opt_.subcycle_levels;
+  if (step == 0) return top;
+  int L = 0;
+  while (L < top && (step & (1L << L)) == 0) ++L;
+  return L;
+}
+
+void FeBody::pin_finest(const std::vector<std::int32_t>& nodes) {
+  for (std::int32_t a : nodes) pinned_.at(a) = 1;
+}
+
+std::vector<std::size_t> FeBody::elements_per_level() const {
+  if (!subcycled()) return {computed_elements()};
+  std::vector<std::size_t> out;
+  for (const auto& l : level_elements_) out.push_back(l.size());
+  return out;
+}
+
+void FeBody::refresh_level_lists() {
+  const std::size_t levels = level_time_.size();
+  level_elements_.assign(levels, {});
+  level_nodes_.assign(levels, {});
+  for (std::size_t a = 0; a < nodes(); ++a) level_nodes_[node_level_[a]].push_back(static_cast<std::int32_t>(a));
+  for (std::size_t e = 0; e < elements(); ++e) {
+    bool moves = false;
+    for (int c = 0; c < 8 && !moves; ++c) moves = !held[mesh_.conn[8 * e + c]];
+    if (moves) level_elements_[element_level_[e]].push_back(static_cast<std::int32_t>(e));
+  }
+}
+
+void FeBody::assign_levels(double dt_next) {
+  const std::size_t n = nodes(), E = elements();
+  const int top = opt_.subcycle_levels;
+  // The largest L with 2^L dt_next <= limit (0 when even dt_next exceeds it).
+  auto level_of = [&](double limit) {
+    int L = 0;
+    while (L < top && std::ldexp(dt_next, L + 1) <= limit * (1 + 1e-12)) ++L;
+    return L;
+  };
+  std::vector<std::uint8_t> stable(E, 0);
+  for (std::size_t e = 0; e < E; ++e) stable[e] = static_cast<std::uint8_t>(alive[e] ? level_of(opt_.cfl * element_dt_[e]) : top);
+  for (std::size_t a = 0; a < n; ++a) {
+    int L = live_elements[a] > 0 ? top : 0;  // a node of no element stays fine (it may be hit)
+    for (std::int32_t c = node_start_[a]; c < node_start_[a + 1]; ++c) {
+      const std::size_t e = static_cast<std::size_t>(node_corner_[c] / 8);
+      if (alive[e]) L = std::min<int>(L, stable[e]);
+    }
+    for (int d = 0; d < 3; ++d)
+      if (damp_c_[3 * a + d] > 0) L = std::min(L, level_of(mass[a] / damp_c_[3 * a + d]));
+    if (pinned_[a] || touched_[a]) L = 0;
+    node_level_[a] = static_cast<std::uint8_t>(L);
+  }
+  // A hanging node moves with its masters: one level for them all.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < mesh_.hanging.size(); ++i) {
+      int L = node_level_[mesh_.hanging[i]];
+      for (int j = 0; j < 4; ++j)
+        if (mesh_.hanging_master[4 * i + j] >= 0) L = std::min<int>(L, node_level_[mesh_.hanging_master[4 * i + j]]);
+      auto lower = [&](std::int32_t a) {
+        if (node_level_[a] != L) { node_level_[a] = static_cast<std::uint8_t>(L); changed = true; }
+      };
+      lower(mesh_.hanging[i]);
+      for (int j = 0; j < 4; ++j)
+        if (mesh_.hanging_master[4 * i + j] >= 0) lower(mesh_.hanging_master[4 * i + j]);
+    }
+  }
+  for (std::size_t e = 0; e < E; ++e) {
+    int L = top;
+    for (int c = 0; c < 8; ++c) L = std::min<int>(L, node_level_[mesh_.conn[8 * e + c]]);
+    element_level_[e] = static_cast<std::uint8_t>(L);
+  }
+  refresh_level_lists();
+  // The levels' step limits from what their members last had.
+  std::fill(level_dt_.begin(), level_dt_.end(), 1e300);
+  std::fill(level_damper_dt_.begin(), level_damper_dt_.end(), 1e300);
+  for (std::size_t L = 0; L < level_elements_.size(); ++L)
+    for (std::int32_t e : level_elements_[L])
+      if (alive[e]) level_dt_[L] = std::min(level_dt_[L], opt_.cfl * element_dt_[e]);
+  for (std::size_t a = 0; a < n; ++a)
+    for (int d = 0; d < 3; ++d)
+      if (damp_c_[3 * a + d] > 0)
+        level_damper_dt_[node_level_[a]] = std::min(level_damper_dt_[node_level_[a]], mass[a] / damp_c_[3 * a + d]);
+}
+
+double FeBody::update_elements(const std::vector<std::int32_t>& list, double dt, int& erode_count,
+                               ElementFlags& flags) {
+  const std::size_t lanes = static_cast<std::size_t>(this->lanes());
+  const std::size_t count = list.size(), blocks = (count + lanes - 1) / lanes;
+  const std::int32_t* ids = list.data();
+  double best_dt = 1e300;
+  int eroding = 0;
+#pragma omp parallel for schedule(static) reduction(min : best_dt) reduction(+ : eroding)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t first = b * lanes, k = std::min(lanes, count - first);
+    if (lanes == 4)
+      update_element_block_avx2(ids + first, k, dt, best_dt, eroding, flags);
+    else
+      update_element_block<2>(ids + first, k, dt, best_dt, eroding, flags);
+  }
+  erode_count += eroding;
+  element_updates_ += static_cast<double>(count);
+  return best_dt;
+}
+
+bool FeBody::compute_forces_subcycled(double dt, double time) {
+  // The levels due at the present step boundary (all at the start).
+  const int due = dt > 0 ? due_level(kicks_) : opt_.subcycle_levels;
+  int erode_count = 0;
+  ElementFlags flags;
+  double hg_sum = 0, q_sum = 0;
+  for (int L = 0; L <= due; ++L) {
+    const std::vector<std::int32_t>& list = level_elements_[L];
+    const double step = dt > 0 ? time_ - level_time_[L] : 0.0;  // since the level's last update
+    const double best = update_elements(list, step, erode_count, flags);
+    level_time_[L] = time_;
+    level_dt_[L] = opt_.cfl * best;
+    double hg = 0, q = 0;
+    for (std::int32_t e : list) { hg += hg_power_[e]; q += q_power_[e]; }
+    hg_sum += hg * step;
+    q_sum += q * step;
+  }
+  if (distortion(flags, time)) return false;
+  erode_failed(erode_count);
+  energy_.hourglass += hg_sum;
+  energy_.viscous += q_sum;
+  for (int L = 0; L <= due; ++L) gather_node_forces(level_nodes_[L].data(), level_nodes_[L].size());
+  // The loop's step: what every level allows, 2^L of it at level L.
+  double limit = 1e300;
+  for (std::size_t L = 0; L < level_dt_.size(); ++L)
+    limit = std::min(limit, std::ldexp(std::min(level_dt_[L], level_damper_dt_[L]), -static_cast<int>(L)));
+  stable_dt_ = std::min(limit, kicks_ == 0 ? damper_dt_ : 1e300);
+  return true;
+}
+
+void FeBody::kick_nodes(const std::int32_t* list, std::size_t count, int level, double dt_next,
+                        double& w_damp, double& w_con, std::size_t& held_hits) {
+  const double next = std::ldexp(dt_next, level);
+  double wd = 0, wc = 0;
+  std::size_t hits = 0;
+#pragma omp parallel for schedule(static) reduction(+ : wd, wc, hits)
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t a = static_cast<std::size_t>(list[i]);
+    const double ka = 0.5 * (time_ - node_kick_time_[a] + next);  // half the last step and half the next
+    node_kick_time_[a] = time_;
+    if (held[a]) {
+      hits += (fcon_x[a] != 0.0) | (fcon_y[a] != 0.0) | (fcon_z[a] != 0.0);
+      fext_x[a] = fext_y[a] = fext_z[a] = 0;
+      fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
+      continue;
+    }
+    if (fcon_x[a] != 0.0 || fcon_y[a] != 0.0 || fcon_z[a] != 0.0) touched_[a] = 1;  // level 0 from the next assignment
+    if (hanging_flag_[a]) continue;
+    const double* fd = &fdamp_[3 * a];
+    double F[3];
+    net_force(a, F);
+    double* v[3] = {&vx[a], &vy[a], &vz[a]};
+    const double inv_m = mass[a] > 0 ? 1.0 / mass[a] : 0.0;
+    double mean[3];
+    for (int d = 0; d < 3; ++d) {
+      const double old = *v[d];
+      if (!(fixed[a] & (1u << d))) *v[d] += ka * F[d] * inv_m;
+      mean[d] = 0.5 * (old + *v[d]);
+    }
+    wd += ka * (fd[0] * mean[0] + fd[1] * mean[1] + fd[2] * mean[2]);
+    wc += ka * (fcon_x[a] * mean[0] + fcon_y[a] * mean[1] + fcon_z[a] * mean[2]);
+    fext_x[a] = fext_y[a] = fext_z[a] = 0;
+    fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
+  }
+  w_damp += wd;
+  w_con += wc;
+  held_hits += hits;
+}
+
+void FeBody::kick_subcycled(double dt_next) {
+  const int due = due_level(kicks_);
+  if (due == opt_.subcycle_levels) assign_levels(dt_next);  // all levels in step: new levels
+  // Hanging nodes due now: their forces to their masters (due with them).
+  for (std::size_t i = 0; i < mesh_.hanging.size(); ++i) {
+    const std::int32_t a = mesh_.hanging[i];
+    if (held[a] || node_level_[a] > due) continue;
+    for (int j = 0; j < 4; ++j) {
+      const std::int32_t b = mesh_.hanging_master[4 * i + j];
+      if (b < 0) continue;
+      const double w = mesh_.hanging_weight[4 * i + j];
+      fint_x_[b] += w * fint_x_[a]; fint_y_[b] += w * fint_y_[a]; fint_z_[b] += w * fint_z_[a];
+      fext_x[b] += w * fext_x[a]; fext_y[b] += w * fext_y[a]; fext_z[b] += w * fext_z[a];
+      fcon_x[b] += w * fcon_x[a]; fcon_y[b] += w * fcon_y[a]; fcon_z[b] += w * fcon_z[a];
+      for (int d = 0; d < 3; ++d) fdamp_[3 * b + d] += w * fdamp_[3 * a + d];
+    }
+    fint_x_[a] = fint_y_[a] = fint_z_[a] = 0;
+    fext_x[a] = fext_y[a] = fext_z[a] = 0;
+    fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
+    fdamp_[3 * a] = fdamp_[3 * a + 1] = fdamp_[3 * a + 2] = 0;
+  }
+  // Nodes between their steps: a force here would be lost (the guard).
+  for (std::size_t L = static_cast<std::size_t>(due) + 1; L < level_nodes_.size(); ++L)
+    for (std::int32_t a : level_nodes_[L])
+      if (fcon_x[a] != 0.0 || fcon_y[a] != 0.0 || fcon_z[a] != 0.0 || fext_x[a] != 0.0 || fext_y[a] != 0.0 ||
+          fext_z[a] != 0.0) {
+        ++subcycle_hits_;
+        fext_x[a] = fext_y[a] = fext_z[a] = 0;
+        fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
+      }
+  double w_damp = 0, w_con = 0;
+  std::size_t held_hits = 0;
+  for (int L = 0; L <= due; ++L)
+    kick_nodes(level_nodes_[L].data(), level_nodes_[L].size(), L, dt_next, w_damp, w_con, held_hits);
+  for (std::size_t i = 0; i < mesh_.hanging.size(); ++i) {
+    const std::int32_t a = mesh_.hanging[i];
+    if (held[a] || node_level_[a] > due) continue;
+    double v[3] = {0, 0, 0};
+    for (int j = 0; j < 4; ++j) {
+      const std::int32_t b = mesh_.hanging_master[4 * i + j];
+      if (b < 0) continue;
+      const double w = mesh_.hanging_weight[4 * i + j];
+      v[0] += w * vx[b]; v[1] += w * vy[b]; v[2] += w * vz[b];
+    }
+    vx[a] = v[0]; vy[a] = v[1]; vz[a] = v[2];
+  }
+  energy_.boundary -= w_damp;
+  energy_.contact_work += w_con;
+  held_contacts_ += held_hits;
+  last_due_ = due;
+  ++kicks_;
+}
+
+double FeBody::settle(double rate, double dt) {
+  if (!subcycled()) {
+    const double f = std::exp(-rate * dt), ke = kinetic_energy();
+    scale_velocities(f);
+    return (1.0 - f * f) * ke;
+  }
+  double removed = 0;
+  for (int L = 0; L <= last_due_; ++L) {
+    const double f = std::exp(-rate * std::ldexp(dt, L));
+    for (std::int32_t a : level_nodes_[L]) {
+      if (!hanging_flag_[a]) removed += (1.0 - f * f) * 0.5 * mass[a] * (vx[a] * vx[a] + vy[a] * vy[a] + vz[a] * vz[a]);
+      vx[a] *= f; vy[a] *= f; vz[a] *= f;
+    }
+  }
+  return removed;
 }
 
 void FeBody::add_node_mass(std::size_t a, double m) {
@@ -427,7 +725,8 @@ void FeBody::add_node_mass(std::size_t a, double m) {
         if (mesh_.hanging_master[4 * i + j] >= 0) mass[mesh_.hanging_master[4 * i + j]] += mesh_.hanging_weight[4 * i + j] * m;
 }
 
-void FeBody::kick(double k) {
+void FeBody::kick(double k, double dt_next) {
+  if (subcycled()) return kick_subcycled(dt_next);  // (k = half the last step and half dt_next at level 0)
   const std::size_t n = nodes();
   double w_damp = 0, w_con = 0;
   std::size_t held_hits = 0;
@@ -503,6 +802,7 @@ void FeBody::drift(double dt) {
     y[a] += dt * vy[a];
     z[a] += dt * vz[a];
   }
+  time_ += dt;
 }
 
 double FeBody::kinetic_energy() const {
@@ -578,6 +878,25 @@ void FeBody::archive(StateArchive& a) {
                           {"contact_work", &energy_.contact_work}})
     a.field(std::string("energy_") + name, *v);
   a.field("why", why_);
+  if (subcycled()) {  // the levels, the clocks and the steps the levels were last given
+    a.field("node_level", node_level_);
+    a.field("element_level", element_level_);
+    a.field("pinned", pinned_);
+    a.field("touched", touched_);
+    a.field("element_dt", element_dt_);
+    a.field("q_last", q_last_);
+    a.field("node_kick_time", node_kick_time_);
+    a.field("level_time", level_time_);
+    a.field("level_dt", level_dt_);
+    a.field("level_damper_dt", level_damper_dt_);
+    std::int64_t kicks = kicks_;
+    a.field("kicks", kicks);
+    kicks_ = static_cast<long>(kicks);
+    a.field("last_due", last_due_);
+    a.field("time", time_);
+    a.field("subcycle_hits", subcycle_hits_);
+    a.field("element_updates", element_updates_);
+  }
   a.scope("");
   if (!a.saving()) refresh_blocks();
 }

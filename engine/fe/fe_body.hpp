@@ -31,6 +31,10 @@ struct FeOptions {
   double min_length_ratio = 0.05;  // critical length / its initial value below this: crushed element (unstable)
   bool dampers = true;             // viscous dampers on the mesh's boundary faces
   int element_lanes = 0;           // elements per block of the element loop: 0 = widest the CPU runs (4 with AVX2), 2 = portable SSE2
+  // Multi-time-step mesh (subcycling): an element is updated every 2^L
+  // steps of the loop, L <= this, as its stable step allows; 0: every
+  // element every step (the single-step loop, bit for bit).
+  int subcycle_levels = 0;
 };
 
 constexpr std::uint8_t kNodeFixX = 1, kNodeFixY = 2, kNodeFixZ = 4;
@@ -83,7 +87,9 @@ class FeBody {
   // v += k (f_int + f_damp + f_ext + f_contact) / m; clears f_ext and f_contact.
   // A hanging node's force goes to its masters first, and its velocity is
   // then theirs interpolated (a linear field stays linear across the seam).
-  void kick(double k);
+  // Subcycled, only the nodes whose level is due now are kicked, each by
+  // half its last and its next step (2^L dt_next); see subcycle below.
+  void kick(double k, double dt_next = 0);
   void drift(double dt);
   // From the last compute_forces: the element step with cfl applied, or the dampers' limit if smaller.
   double stable_dt() const { return stable_dt_; }
@@ -103,6 +109,25 @@ class FeBody {
   // Checkpoint: the nodes, the elements and the forces the next kick reads.
   void archive(StateArchive& a);
 
+  // Subcycling (Belytschko, Yen & Mullen 1979, nodal partition; as LS-DYNA's
+  // *CONTROL_SUBCYCLE). Every 2^Lmax steps, when all levels are in step, each
+  // element's stable level is the largest L with 2^L dt <= its step; a node
+  // takes the smallest level of its elements (of its dampers' limit too), a
+  // hanging node and its masters the smallest of theirs, and an element the
+  // smallest of its nodes'. So a node's velocity is constant over each of its
+  // elements' steps, and an element sees its nodes all at one time when it
+  // is updated. Nodes that carry a tie or have had a contact force stay at
+  // level 0; a contact or external force on a node between its steps is
+  // counted (subcycle_hits) and the loop reports the step as unstable.
+  bool subcycled() const { return opt_.subcycle_levels > 0; }
+  void pin_finest(const std::vector<std::int32_t>& nodes);  // these nodes stay at level 0
+  // Settling after a kick whose next step is dt: v *= exp(-rate dt) (subcycled:
+  // the nodes just kicked, by exp(-rate 2^L dt)); returns the kinetic energy removed.
+  double settle(double rate, double dt);
+  std::size_t subcycle_hits() const { return subcycle_hits_; }
+  std::vector<std::size_t> elements_per_level() const;  // moving elements (all levels 0 when not subcycled)
+  double element_updates() const { return element_updates_; }  // element updates since the start
+
  private:
   MaterialModel model_;
   FeOptions opt_;
@@ -114,16 +139,31 @@ class FeBody {
   std::vector<std::int32_t> node_start_, node_corner_;  // node -> (element * 8 + corner)
   std::vector<double> hg_power_, q_power_;      // per element, this step
   std::vector<std::uint8_t> hanging_flag_;       // per node: 1 when it hangs (mesh_.hanging)
-  std::vector<double> hg_force_;                // stiffness form: 12 per element, Q_{m,i} (mode m, axis i) [N]
+  std::vector<double> hg_force_;                // 12 per element, Q_{m,i} (mode m, axis i) [N]: stiffness form; subcycled: the last force
   std::vector<double> length0_;                 // per element: initial critical length V / A_max
   std::vector<double> edge_;                    // per element: V^(1/3) of the last step (start of its root iteration)
   struct ElementFlags {  // distortion found by the element loop (shared by its threads)
     long bad = -1, crushed = -1;
     double bad_ratio = 0, crushed_ratio = 0;
   };
+  // A block of up to N elements (ids[0..count)), one per lane.
   template <int N>
-  void update_element_block(std::size_t blk, double dt, double& best_dt, int& erode_count, ElementFlags& flags);
-  void update_element_block_avx2(std::size_t blk, double dt, double& best_dt, int& erode_count, ElementFlags& flags);
+  void update_element_block(const std::int32_t* ids, std::size_t count, double dt, double& best_dt, int& erode_count,
+                            ElementFlags& flags);
+  void update_element_block_avx2(const std::int32_t* ids, std::size_t count, double dt, double& best_dt,
+                                 int& erode_count, ElementFlags& flags);
+  // Runs the element blocks of `list` (element ids) at step dt; returns the smallest element step (no cfl).
+  double update_elements(const std::vector<std::int32_t>& list, double dt, int& erode_count, ElementFlags& flags);
+  bool distortion(const ElementFlags& flags, double time);  // why_ from the flags; true if any
+  void erode_failed(int erode_count);
+  void gather_node_forces(const std::int32_t* list, std::size_t count);  // internal + damper forces
+  bool compute_forces_subcycled(double dt, double time);
+  void kick_nodes(const std::int32_t* list, std::size_t count, int level, double dt_next, double& w_damp,
+                  double& w_con, std::size_t& held_hits);
+  void kick_subcycled(double dt_next);
+  void assign_levels(double dt_next);
+  void refresh_level_lists();
+  int due_level(long step) const;  // the levels 0..this are due at a step boundary
   // The node's force of this step: internal + damper + external + contact.
   void net_force(std::size_t a, double F[3]) const {
     F[0] = fint_x_[a] + fdamp_[3 * a] + fext_x[a] + fcon_x[a];
@@ -134,6 +174,21 @@ class FeBody {
   void refresh_blocks();                        // blocks_ from `held`
   std::vector<std::int32_t> blocks_;            // element blocks the loop updates (all, without a region)
   std::size_t held_contacts_ = 0;
+  std::vector<std::int32_t> all_elements_;      // 0..E-1 (the blocks of the single-step loop)
+  // Subcycling state.
+  std::vector<std::uint8_t> node_level_, element_level_, pinned_, touched_;
+  std::vector<double> element_dt_;              // per element: its step at its last update (no cfl)
+  std::vector<double> q_last_;                  // per element: the bulk viscosity of its last update (the trapezoid)
+  std::vector<double> node_kick_time_;          // per node: the time of its last kick
+  std::vector<std::vector<std::int32_t>> level_elements_, level_nodes_;  // moving elements; all nodes
+  std::vector<double> level_time_;              // per level: the time of its last update
+  std::vector<double> level_dt_;                // per level: cfl x the smallest element step at its last update
+  std::vector<double> level_damper_dt_;         // per level: the dampers' limit m / c of its nodes
+  long kicks_ = 0;                              // kicks so far = the index of the present step boundary
+  int last_due_ = 0;                            // the levels kicked by the last kick: 0..this
+  double time_ = 0;                             // the sum of the drifts
+  std::size_t subcycle_hits_ = 0;
+  double element_updates_ = 0;
   double stable_dt_ = 0;
   double damper_dt_ = 1e300;  // the dampers' own step limit (m / c at the stiffest node)
   double eroded_mass_ = 0;

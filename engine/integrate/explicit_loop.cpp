@@ -34,6 +34,7 @@ std::size_t ExplicitLoop::add_sphere(const RigidSphere& s) {
 
 void ExplicitLoop::initialize() {
   sph::SphBody* sph = b_.particles;
+  if (b_.tie && b_.mesh->subcycled()) b_.mesh->pin_finest(b_.tie->nodes());  // the tied particles step every step
   if (sph && sph->initialize()) renumber_particles();
   dt_ = sph ? sph->stable_dt() : kNoLimit;  // the contact stiffness needs a step
   // Forces of the initial state (zero stress unless preset): the gradient
@@ -98,7 +99,7 @@ void ExplicitLoop::kick_particles_and_spheres(double k) {
 
 void ExplicitLoop::kick_nodes(double k) {
   if (!b_.mesh) return;
-  b_.mesh->kick(k);
+  b_.mesh->kick(k, dt_);
   if (b_.tie) {
     const sph::SphBody& sph = *b_.particles;
     b_.tie->follow_nodes(k, b_.particles->particles(), sph.viscous_forces(), sph.artificial_stress_forces(),
@@ -109,6 +110,10 @@ void ExplicitLoop::kick_nodes(double k) {
 void ExplicitLoop::settle_target() {
   const double f = std::exp(-settling_rate_ * dt_);
   double ke = b_.particles ? b_.particles->scale_velocities(damped_.data(), f) : 0.0;
+  if (b_.mesh && b_.mesh->subcycled()) {  // each level by its own step
+    own_energy_.settling += (1.0 - f * f) * ke + b_.mesh->settle(settling_rate_, dt_);
+    return;
+  }
   if (b_.mesh) {
     ke += b_.mesh->kinetic_energy();
     b_.mesh->scale_velocities(f);  // the tied particles follow at the next kick (scaled alike above)
@@ -257,6 +262,12 @@ StepStatus ExplicitLoop::check_stability() const {
     st.ok = false;
     st.reason = "a sphere touched the target outside the active region (held particles or nodes): give a larger "
                 "active_region_margin";
+    return st;
+  }
+  if (b_.mesh && b_.mesh->subcycle_hits() > 0) {
+    st.ok = false;
+    st.reason = "a contact or tie force reached a subcycled mesh node between its steps (a sphere touched the "
+                "mesh where it is coarse): run with subcycle_levels 0 or a larger SPH zone";
     return st;
   }
   const double vmax =

@@ -407,6 +407,16 @@ void ImpactRun::measure_end() {
                   100.0 * moving_fraction_sum_ / regions_, regions_);
     r_.diagnostics += buf;
   }
+  if (model_.mesh && model_.mesh->subcycled() && loop.steps() > 0) {
+    const fe::FeBody& mesh = *model_.mesh;
+    std::string levels;
+    for (std::size_t n : mesh.elements_per_level()) levels += (levels.empty() ? "" : "/") + std::to_string(n);
+    char buf[240];
+    std::snprintf(buf, sizeof buf, "subcycled mesh: %.0f element updates per step of %zu elements (at the end, "
+                  "elements per level %s); ", mesh.element_updates() / static_cast<double>(loop.steps()),
+                  mesh.elements(), levels.c_str());
+    r_.diagnostics += buf;
+  }
   if (settles_ > 0) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "settled %d times, %.3g us in all; ", settles_, 1e6 * settled_time_);
