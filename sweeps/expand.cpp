@@ -74,6 +74,7 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
                               {"hourglass", f.hourglass}, {"bulk_q1", f.bulk_q1}, {"bulk_q2", f.bulk_q2}});
       if (f.mesh_cfl != FeParams{}.mesh_cfl) model["params"]["mesh_cfl"] = f.mesh_cfl;  // likewise
       if (f.hourglass_stiffness) model["params"]["hourglass_form"] = "stiffness";  // likewise
+      if (f.subcycle_levels > 0) model["params"]["subcycle_levels"] = f.subcycle_levels;  // likewise
       if (f.nested) {  // likewise; the growth ratio is not read then
         model["params"]["mesh_grading"] = "nested";
         model["params"]["mesh_rules"] = "nested-mesh/1";  // how the mesher sizes the zone, shells and block

@@ -121,6 +121,7 @@ void map_discrete(const json& p, ModelSpec& m) {
   f.bulk_q1 = p.value("bulk_q1", f.bulk_q1);
   f.bulk_q2 = p.value("bulk_q2", f.bulk_q2);
   f.mesh_cfl = p.value("mesh_cfl", f.mesh_cfl);
+  f.subcycle_levels = p.value("subcycle_levels", f.subcycle_levels);
   const WaveClearance fallback = preset ? preset->clearance : f.clearance;
   f.clearance = p.value("wave_clearance", fallback == WaveClearance::run ? "run" : "contact") == "run"
                     ? WaveClearance::run

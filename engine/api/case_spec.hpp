@@ -108,6 +108,7 @@ struct FeParams {
   bool hourglass_stiffness = false; // Flanagan-Belytschko stiffness form (else viscous)
   double hourglass = 0.1;           // hourglass coefficient: Q_hg (viscous, 0.1) or epsilon (stiffness, 0.05)
   double mesh_cfl = 0.6;            // time-step safety factor on the element step (cfl acts on the particles)
+  int subcycle_levels = 0;          // multi-time-step mesh: elements stepped at up to 2^this x the loop's step (0: off)
   double bulk_q1 = 1.5, bulk_q2 = 0.06;
 };
 

@@ -76,6 +76,7 @@ TargetModel build_target_model(const CaseSpec& spec, const ScenePlan& plan, bool
     fo.hourglass = fp.hourglass;
     fo.hourglass_form = fp.hourglass_stiffness ? fe::HourglassForm::stiffness : fe::HourglassForm::viscous;
     fo.cfl = fp.mesh_cfl;
+    fo.subcycle_levels = fp.subcycle_levels;
     fo.bulk_q1 = fp.bulk_q1;
     fo.bulk_q2 = fp.bulk_q2;
     t.mesh = std::make_unique<fe::FeBody>(t.material, fo, target_mesh(spec, plan, half));
