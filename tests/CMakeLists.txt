@@ -22,6 +22,7 @@ add_executable(erosion_tests
   unit/test_fe.cpp
   unit/test_fe_oblique_dampers.cpp
   unit/test_nested_mesh.cpp
+  unit/test_subcycle.cpp
   unit/test_hourglass_case.cpp
   unit/test_coupling.cpp
   unit/test_case_outputs.cpp
@@ -55,7 +56,8 @@ add_test(NAME sweep.schemas_and_summary
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/schema_test.sh ${EROSION_BIN} ${CMAKE_SOURCE_DIR})
 
 # Verification specs: each carries its own checks; `erosion run` exits non-zero if one fails.
-foreach(spec sph-hertz sph-ti64-75 fe-hertz fe-ti64-75 sph-fe-ti64-75 crack-band-ti64-105)
+foreach(spec sph-hertz sph-ti64-75 fe-hertz fe-ti64-75 sph-fe-ti64-75 crack-band-ti64-105 fe-hertz-subcycled
+             sph-fe-hertz-nested-subcycled)
   add_test(NAME verify.${spec}
            COMMAND bash -c "d=$(mktemp -d) && $<TARGET_FILE:erosion> run ${CMAKE_SOURCE_DIR}/cases/verify/${spec}.json -o $d -j 1 -q --no-plots; rc=$?; rm -rf $d; exit $rc")
 endforeach()

@@ -1,0 +1,226 @@
+// Subcycling of the mesh (issue 24, item 1): elements stepped at 2^L times
+// the loop's step, nodes at the finest level of their elements.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "api/material_data.hpp"
+#include "core/state_archive.hpp"
+#include "fe/fe_body.hpp"
+#include "fe/nested_mesh.hpp"
+#include "elastic_ti64.hpp"
+#include "seam_column.hpp"
+
+using namespace erosion;
+using namespace erosion::fe;
+
+namespace {
+
+NestedBlockSpec free_block_spec() {  // 10 um cubes in the middle, four shells of 2 elements
+  NestedBlockSpec s;
+  s.fine_size = 10e-6;
+  s.fine_half_width = 40e-6;
+  s.fine_depth = 30e-6;
+  s.half_width = 300e-6;
+  s.depth = 250e-6;
+  s.half_model = false;
+  s.hole = false;
+  s.layers = 2;
+  return s;
+}
+
+// The loop's leapfrog on one body: kick by half the last and the next step.
+struct Stepper {
+  FeBody& b;
+  double t = 0, dt = 0, dt_prev = 0;
+  bool first = true;
+  explicit Stepper(FeBody& body, bool start = true) : b(body) {
+    if (!start) return;  // (a restored body: the clock is set by hand)
+    b.compute_forces(0.0, 0.0);
+    dt = b.stable_dt();
+  }
+  void step() {
+    b.kick(first ? 0.5 * dt : 0.5 * (dt_prev + dt), dt);
+    first = false;
+    b.drift(dt);
+    t += dt;
+    REQUIRE(b.compute_forces(dt, t));
+    dt_prev = dt;
+    dt = b.stable_dt();
+  }
+};
+
+void shear_and_compress(FeBody& b) {  // a smooth field, the same at every node
+  double w = 0;
+  for (std::size_t a = 0; a < b.nodes(); ++a) w = std::max(w, b.x[a]);
+  for (std::size_t a = 0; a < b.nodes(); ++a) {
+    b.vx[a] = 0.5 * std::sin(M_PI * b.z[a] / w);
+    b.vz[a] = 0.3 * std::cos(M_PI * b.x[a] / w);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Subcycling: a free nested block keeps its energy within 0.5 % and steps its coarse shells less often",
+          "[fe][subcycle]") {
+  // No dampers: kinetic + internal + what hourglass control and bulk
+  // viscosity took must stay the initial kinetic energy. Read at a step
+  // where all levels are in step (2048 steps, cycles of 16), with the
+  // kinetic energy of the leapfrog at that time, sum m v- . v+ / 2 over the
+  // kick (the half-step velocities of a level-4 node are 16 steps apart: the
+  // square of either would be off by far more than the books).
+  const HexMesh mesh = build_nested_block(free_block_spec());
+  FeOptions o;
+  o.dampers = false;
+  FeOptions s = o;
+  s.subcycle_levels = 4;
+  FeBody single(elastic_ti64(), o, mesh), multi(elastic_ti64(), s, mesh);
+  shear_and_compress(single);
+  shear_and_compress(multi);
+  const double e0 = multi.kinetic_energy();
+  Stepper a(single), b(multi);
+  for (int i = 0; i < 2048; ++i) { a.step(); b.step(); }
+  auto books = [&](Stepper& st) {
+    FeBody& f = st.b;
+    const std::vector<double> ux = f.vx, uy = f.vy, uz = f.vz;
+    f.kick(0.5 * (st.dt_prev + st.dt), st.dt);
+    double k = 0;
+    for (std::size_t n = 0; n < f.nodes(); ++n)
+      if (!f.is_hanging(n)) k += 0.5 * f.mass[n] * (ux[n] * f.vx[n] + uy[n] * f.vy[n] + uz[n] * f.vz[n]);
+    return (k + f.internal_energy() + f.energy().hourglass + f.energy().viscous) / e0 - 1;
+  };
+  const std::vector<std::size_t> levels = multi.elements_per_level();
+  const double updates_per_step = multi.element_updates() / 2049.0;
+  const double err_single = books(a), err_multi = books(b);
+  INFO("elements per level " << levels[0] << "/" << levels[1] << "/" << levels[2] << "/" << levels[3] << "/"
+                             << levels[4] << " of " << multi.elements() << "; updates per step " << updates_per_step
+                             << "; books " << err_multi << " (single step " << err_single << "); hourglass "
+                             << multi.energy().hourglass / e0 << " (single step " << single.energy().hourglass / e0
+                             << ")");
+  // Measured: books +2.9e-3 (single step +1.8e-4; +1.4e-2 when the viscous
+  // work was booked at the new force alone); hourglass work within 0.5 % of
+  // the single step's. The 0.5 % of issue 24 and 3 %.
+  CHECK(std::fabs(err_multi) < 0.005);
+  CHECK(multi.energy().hourglass == Approx(single.energy().hourglass).epsilon(0.03));
+  CHECK(std::count_if(levels.begin(), levels.end(), [](std::size_t n) { return n > 0; }) >= 3);
+  CHECK(updates_per_step < 0.7 * static_cast<double>(multi.elements()));
+}
+
+TEST_CASE("Subcycling: a P pulse crossing a 2:1 seam and a level interface reflects less than 2 % of its energy",
+          "[verification][fe][subcycle]") {
+  // The seam column of the nested-mesh test (1-D strain, fine elements h,
+  // coarse 2h): subcycled, the coarse elements step at twice the fine step
+  // (one coarse layer at the seam stays fine: its top nodes are masters).
+  // The station halfway to the seam sees the pulse, then what comes back.
+  const MaterialModel m = elastic_ti64();
+  const double h = 10e-6, A = 0.5;
+  const int fine = 60, coarse = 120;
+  FeOptions o;
+  o.subcycle_levels = 3;
+  FeBody b(m, o, seam_column(h, fine, coarse));
+  for (std::size_t a = 0; a < b.nodes(); ++a) b.fixed[a] = kNodeFixX | kNodeFixY;
+  std::vector<std::size_t> top, station;
+  for (std::size_t a = 0; a < b.nodes(); ++a) {
+    if (b.z[a] == 0.0) top.push_back(a);
+    if (std::fabs(b.z[a] + 30 * h) < 1e-3 * h) station.push_back(a);
+  }
+  const double c = std::sqrt(m.wave_modulus() / m.rho0), T = 20 * h / c;
+  const double t_split = (30 + 20 + 30) * h / c, t_end = t_split + (30 + 10) * h / c;
+  double incident = 0, reflected = 0, t = 0, dt = 0, dt_prev = 0;
+  b.compute_forces(0.0, 0.0);
+  dt = b.stable_dt();
+  bool first = true;
+  while (t < t_end) {
+    b.kick(first ? 0.5 * dt : 0.5 * (dt_prev + dt), dt);
+    first = false;
+    const double th = t + 0.5 * dt;
+    const double v = th < T ? -A * std::pow(std::sin(M_PI * th / T), 2) : 0.0;
+    for (std::size_t a : top) { b.vz[a] = v; b.fixed[a] = kNodeFixX | kNodeFixY | kNodeFixZ; }
+    b.drift(dt);
+    t += dt;
+    REQUIRE(b.compute_forces(dt, t));
+    double v2 = 0;
+    for (std::size_t a : station) v2 += b.vz[a] * b.vz[a];
+    (t < t_split ? incident : reflected) += v2 * dt;
+    dt_prev = dt;
+    dt = b.stable_dt();
+  }
+  const std::vector<std::size_t> levels = b.elements_per_level();
+  const double R = reflected / incident;
+  INFO("reflected share " << R << "; elements per level " << levels[0] << "/" << levels[1] << "/" << levels[2]);
+  REQUIRE(levels[1] >= static_cast<std::size_t>(coarse - 2));  // the coarse column steps at 2 dt
+  CHECK(R < 0.02);  // measured 1.8e-4 (single step 1.0e-4)
+}
+
+TEST_CASE("Subcycling: a uniform block has one level and the single step's answer", "[fe][subcycle]") {
+  // Every element has the same step, so all are at level 0 and the run is
+  // the single-step loop's, up to the rounding of the kick weights.
+  const HexMesh mesh = build_nested_block([] {
+    NestedBlockSpec s = free_block_spec();
+    s.half_width = s.fine_half_width;  // no shells
+    s.depth = s.fine_depth;
+    return s;
+  }());
+  FeOptions o;
+  o.dampers = false;
+  FeOptions s = o;
+  s.subcycle_levels = 4;
+  FeBody single(elastic_ti64(), o, mesh), multi(elastic_ti64(), s, mesh);
+  shear_and_compress(single);
+  shear_and_compress(multi);
+  Stepper a(single), b(multi);
+  for (int i = 0; i < 300; ++i) { a.step(); b.step(); }
+  REQUIRE(multi.elements_per_level()[0] == multi.elements());
+  double worst = 0, vmax = 0;
+  for (std::size_t k = 0; k < multi.nodes(); ++k) {
+    worst = std::max(worst, std::fabs(multi.vx[k] - single.vx[k]) + std::fabs(multi.vz[k] - single.vz[k]));
+    vmax = std::max(vmax, std::fabs(single.vx[k]) + std::fabs(single.vz[k]));
+  }
+  INFO("largest velocity difference " << worst << " of " << vmax);
+  CHECK(worst < 1e-9 * vmax);
+}
+
+TEST_CASE("Subcycling: a body restored from its archive continues with the same bits", "[fe][subcycle]") {
+  // The levels, the per-node kick times and the levels' clocks are state: a
+  // checkpoint taken between two full cycles (step 203 of cycles of 16) must
+  // give the uninterrupted run, in a plastic shear of the nested block.
+  const MaterialModel model =
+      MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json"));
+  FeOptions o;
+  o.subcycle_levels = 4;
+  o.hourglass_form = HourglassForm::stiffness;
+  o.hourglass = 0.05;
+  const HexMesh mesh = build_nested_block(free_block_spec());
+  auto start = [&] {
+    FeBody f(model, o, mesh);
+    for (std::size_t a = 0; a < f.nodes(); ++a) {
+      f.vx[a] = 200 * std::sin(M_PI * f.z[a] / 250e-6);
+      f.vz[a] = -120 * std::sin(M_PI * f.x[a] / 300e-6);
+    }
+    return f;
+  };
+  FeBody whole = start();
+  Stepper w(whole);
+  for (int i = 0; i < 203; ++i) w.step();
+  StateArchive saved(StateArchive::Mode::save);
+  whole.archive(saved);
+  const Stepper at_save = w;
+  for (int i = 0; i < 150; ++i) w.step();
+  FeBody resumed = start();
+  StateArchive load(StateArchive::Mode::load);
+  load.f64 = saved.f64;
+  load.u8 = saved.u8;
+  load.i32 = saved.i32;
+  load.i64 = saved.i64;
+  resumed.archive(load);
+  Stepper r(resumed, false);  // the loop's clock as it was at the save
+  r.t = at_save.t, r.dt = at_save.dt, r.dt_prev = at_save.dt_prev, r.first = false;
+  for (int i = 0; i < 150; ++i) r.step();
+  CHECK(whole.elements_per_level()[1] > 0);
+  CHECK(resumed.x == whole.x);
+  CHECK(resumed.vx == whole.vx);
+  CHECK(resumed.energy().hourglass == whole.energy().hourglass);
+  CHECK(resumed.element_updates() == whole.element_updates());
+}
