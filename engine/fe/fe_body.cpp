@@ -141,7 +141,13 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
     pinned_.assign(n, 0);
     touched_.assign(n, 0);
     element_dt_.assign(E, 1e300);
+    energy_rate_.assign(E, 0.0);
+    level_hg_power_.assign(levels, 0.0);
+    level_q_power_.assign(levels, 0.0);
     node_kick_time_.assign(n, 0.0);
+    node_step_prev_.assign(n, 0.0);
+    node_step_next_.assign(n, 0.0);
+    node_v_prev_.assign(3 * n, 0.0);
     level_time_.assign(levels, 0.0);
     level_dt_.assign(levels, 1e300);
     level_damper_dt_.assign(levels, 1e300);
@@ -183,6 +189,7 @@ double FeBody::set_held(const std::vector<std::uint8_t>& h) {
     if (!held[a]) continue;
     if (!hanging_flag_[a]) ke += 0.5 * mass[a] * (vx[a] * vx[a] + vy[a] * vy[a] + vz[a] * vz[a]);
     vx[a] = vy[a] = vz[a] = 0.0;
+    if (subcycled()) node_v_prev_[3 * a] = node_v_prev_[3 * a + 1] = node_v_prev_[3 * a + 2] = 0.0;
   }
   refresh_blocks();
   // A wholly held element dissipates nothing from now on.
@@ -586,18 +593,38 @@ bool FeBody::compute_forces_subcycled(double dt, double time) {
   for (int L = 0; L <= due; ++L) {
     const std::vector<std::int32_t>& list = level_elements_[L];
     const double step = dt > 0 ? time_ - level_time_[L] : 0.0;  // since the level's last update
+    for (std::int32_t e : list) energy_rate_[e] = mat.energy[e];
     const double best = update_elements(list, step, erode_count, flags);
     level_time_[L] = time_;
     level_dt_[L] = opt_.cfl * best;
     double hg = 0, q = 0;
-    for (std::int32_t e : list) { hg += hg_power_[e]; q += q_power_[e]; }
+    for (std::int32_t e : list) {
+      hg += hg_power_[e];
+      q += q_power_[e];
+      energy_rate_[e] = step > 0 ? (mat.energy[e] - energy_rate_[e]) / step : 0.0;
+    }
     hg_sum += hg * step;
     q_sum += q * step;
+    level_hg_power_[L] = hg;
+    level_q_power_[L] = q;
   }
   if (distortion(flags, time)) return false;
   erode_failed(erode_count);
   energy_.hourglass += hg_sum;
   energy_.viscous += q_sum;
+  // The levels between their updates: their internal energy and their
+  // viscous work carried on at the rates of their last update to now, so
+  // that the ledger reads every level at one time.
+  pending_hg_ = pending_q_ = pending_ie_ = 0;
+  for (std::size_t L = static_cast<std::size_t>(due) + 1; L < level_elements_.size(); ++L) {
+    const double since = time_ - level_time_[L];
+    pending_hg_ += since * level_hg_power_[L];
+    pending_q_ += since * level_q_power_[L];
+    double rate = 0;
+    for (std::int32_t e : level_elements_[L])
+      if (alive[e]) rate += element_mass[e] * energy_rate_[e];
+    pending_ie_ += since * rate;
+  }
   for (int L = 0; L <= due; ++L) gather_node_forces(level_nodes_[L].data(), level_nodes_[L].size());
   // The loop's step: what every level allows, 2^L of it at level L.
   double limit = 1e300;
@@ -616,7 +643,10 @@ void FeBody::kick_nodes(const std::int32_t* list, std::size_t count, int level, 
   for (std::size_t i = 0; i < count; ++i) {
     const std::size_t a = static_cast<std::size_t>(list[i]);
     const double ka = 0.5 * (time_ - node_kick_time_[a] + next);  // half the last step and half the next
+    node_step_prev_[a] = time_ - node_kick_time_[a];
+    node_step_next_[a] = next;
     node_kick_time_[a] = time_;
+    node_v_prev_[3 * a] = vx[a]; node_v_prev_[3 * a + 1] = vy[a]; node_v_prev_[3 * a + 2] = vz[a];
     if (held[a]) {
       hits += (fcon_x[a] != 0.0) | (fcon_y[a] != 0.0) | (fcon_z[a] != 0.0);
       fext_x[a] = fext_y[a] = fext_z[a] = 0;
@@ -705,12 +735,25 @@ double FeBody::settle(double rate, double dt) {
     scale_velocities(f);
     return (1.0 - f * f) * ke;
   }
+  // Both half-step velocities are scaled, so the velocity the ledger reads
+  // (kinetic_energy_at) is scaled alike: it loses (1 - f^2) of its energy.
   double removed = 0;
+  const double t = time_ + 0.5 * dt;  // where the ledger reads after the coming drift
   for (int L = 0; L <= last_due_; ++L) {
     const double f = std::exp(-rate * std::ldexp(dt, L));
     for (std::int32_t a : level_nodes_[L]) {
-      if (!hanging_flag_[a]) removed += (1.0 - f * f) * 0.5 * mass[a] * (vx[a] * vx[a] + vy[a] * vy[a] + vz[a] * vz[a]);
+      if (!hanging_flag_[a]) {
+        const double w = velocity_weight(a, t);
+        double u2 = 0;
+        for (int d = 0; d < 3; ++d) {
+          const double v = (d == 0 ? vx[a] : d == 1 ? vy[a] : vz[a]);
+          const double u = node_v_prev_[3 * a + d] + w * (v - node_v_prev_[3 * a + d]);
+          u2 += u * u;
+        }
+        removed += (1.0 - f * f) * 0.5 * mass[a] * u2;
+      }
       vx[a] *= f; vy[a] *= f; vz[a] *= f;
+      for (int d = 0; d < 3; ++d) node_v_prev_[3 * a + d] *= f;
     }
   }
   return removed;
@@ -803,12 +846,41 @@ void FeBody::drift(double dt) {
     z[a] += dt * vz[a];
   }
   time_ += dt;
+  last_drift_ = dt;
 }
 
 double FeBody::kinetic_energy() const {
+  if (subcycled()) return kinetic_energy_at(time_ - 0.5 * last_drift_);
   double k = 0;
   for (std::size_t a = 0; a < nodes(); ++a)
     if (!hanging_flag_[a]) k += 0.5 * mass[a] * (vx[a] * vx[a] + vy[a] * vy[a] + vz[a] * vz[a]);
+  return k;
+}
+
+// A node's half-step velocities of its last two steps, before and after its
+// last kick at t_k, belong to the times t_k - T_prev / 2 and t_k + T_next / 2:
+// its velocity at time t is read on the line through them. A level-0 node
+// read half a step back, as the loop reads the particles, gets its velocity
+// as it is; a level-L node between its kicks gets what the single step
+// would have (its own is up to 2^(L-1) steps off, which the ledger would
+// count as energy made or lost).
+double FeBody::velocity_weight(std::size_t a, double t) const {
+  const double t0 = node_kick_time_[a] - 0.5 * node_step_prev_[a], t1 = node_kick_time_[a] + 0.5 * node_step_next_[a];
+  return t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+}
+
+double FeBody::kinetic_energy_at(double t) const {
+  const std::size_t n = nodes();
+  double k = 0;
+#pragma omp parallel for schedule(static) reduction(+ : k)
+  for (std::size_t a = 0; a < n; ++a) {
+    if (hanging_flag_[a]) continue;
+    const double w = velocity_weight(a, t);
+    const double ux = node_v_prev_[3 * a] + w * (vx[a] - node_v_prev_[3 * a]);
+    const double uy = node_v_prev_[3 * a + 1] + w * (vy[a] - node_v_prev_[3 * a + 1]);
+    const double uz = node_v_prev_[3 * a + 2] + w * (vz[a] - node_v_prev_[3 * a + 2]);
+    k += 0.5 * mass[a] * (ux * ux + uy * uy + uz * uz);
+  }
   return k;
 }
 
@@ -840,7 +912,15 @@ double FeBody::internal_energy() const {
   double u = 0;
   for (std::size_t e = 0; e < elements(); ++e)
     if (alive[e]) u += element_mass[e] * mat.energy[e];
-  return u;
+  return subcycled() ? u + pending_ie_ : u;
+}
+
+const FeEnergy& FeBody::energy() const {
+  if (!subcycled()) return energy_;
+  reported_ = energy_;
+  reported_.hourglass += pending_hg_;
+  reported_.viscous += pending_q_;
+  return reported_;
 }
 
 void FeBody::momentum(double out[3]) const {
@@ -886,6 +966,16 @@ void FeBody::archive(StateArchive& a) {
     a.field("element_dt", element_dt_);
     a.field("q_last", q_last_);
     a.field("node_kick_time", node_kick_time_);
+    a.field("node_step_prev", node_step_prev_);
+    a.field("node_step_next", node_step_next_);
+    a.field("node_v_prev", node_v_prev_);
+    a.field("last_drift", last_drift_);
+    a.field("energy_rate", energy_rate_);
+    a.field("level_hg_power", level_hg_power_);
+    a.field("level_q_power", level_q_power_);
+    a.field("pending_hg", pending_hg_);
+    a.field("pending_q", pending_q_);
+    a.field("pending_ie", pending_ie_);
     a.field("level_time", level_time_);
     a.field("level_dt", level_dt_);
     a.field("level_damper_dt", level_damper_dt_);

@@ -93,7 +93,10 @@ class FeBody {
   void drift(double dt);
   // From the last compute_forces: the element step with cfl applied, or the dampers' limit if smaller.
   double stable_dt() const { return stable_dt_; }
-  const FeEnergy& energy() const { return energy_; }
+  // Subcycled: with the levels between their updates carried on to now.
+  const FeEnergy& energy() const;
+  // Subcycled: each node's velocity read half the last step back, on the
+  // line through its last two half-step velocities (kinetic_energy_at).
   double kinetic_energy() const;
   // v *= factor at every node (the loop's settling damping books the energy).
   void scale_velocities(double factor);
@@ -164,6 +167,8 @@ class FeBody {
   void assign_levels(double dt_next);
   void refresh_level_lists();
   int due_level(long step) const;  // the levels 0..this are due at a step boundary
+  double velocity_weight(std::size_t a, double t) const;  // node a's velocity at t: v_prev + w (v - v_prev)
+  double kinetic_energy_at(double t) const;     // subcycled: each node's velocity read at time t
   // The node's force of this step: internal + damper + external + contact.
   void net_force(std::size_t a, double F[3]) const {
     F[0] = fint_x_[a] + fdamp_[3 * a] + fext_x[a] + fcon_x[a];
@@ -180,6 +185,8 @@ class FeBody {
   std::vector<double> element_dt_;              // per element: its step at its last update (no cfl)
   std::vector<double> q_last_;                  // per element: the bulk viscosity of its last update (the trapezoid)
   std::vector<double> node_kick_time_;          // per node: the time of its last kick
+  std::vector<double> node_step_prev_, node_step_next_;  // per node: its steps before and after that kick
+  std::vector<double> node_v_prev_;             // 3 per node: its velocity before that kick
   std::vector<std::vector<std::int32_t>> level_elements_, level_nodes_;  // moving elements; all nodes
   std::vector<double> level_time_;              // per level: the time of its last update
   std::vector<double> level_dt_;                // per level: cfl x the smallest element step at its last update
@@ -187,6 +194,11 @@ class FeBody {
   long kicks_ = 0;                              // kicks so far = the index of the present step boundary
   int last_due_ = 0;                            // the levels kicked by the last kick: 0..this
   double time_ = 0;                             // the sum of the drifts
+  double last_drift_ = 0;
+  std::vector<double> energy_rate_;             // per element: d(specific internal energy)/dt over its last step
+  std::vector<double> level_hg_power_, level_q_power_;  // per level: the viscous powers of its last update
+  double pending_hg_ = 0, pending_q_ = 0, pending_ie_ = 0;  // the levels between updates, carried on to now
+  mutable FeEnergy reported_;
   std::size_t subcycle_hits_ = 0;
   double element_updates_ = 0;
   double stable_dt_ = 0;

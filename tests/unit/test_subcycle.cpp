@@ -81,7 +81,19 @@ TEST_CASE("Subcycling: a free nested block keeps its energy within 0.5 % and ste
   shear_and_compress(multi);
   const double e0 = multi.kinetic_energy();
   Stepper a(single), b(multi);
-  for (int i = 0; i < 2048; ++i) { a.step(); b.step(); }
+  // The ledger's reading at every step (kinetic_energy(): each node's
+  // velocity read where the single step would have it; the coarse elements'
+  // internal energy as of their last update).
+  double worst_ledger = 0, worst_ledger_single = 0;
+  auto ledger = [&](const FeBody& f) {
+    return (f.kinetic_energy() + f.internal_energy() + f.energy().hourglass + f.energy().viscous) / e0 - 1;
+  };
+  for (int i = 0; i < 2048; ++i) {
+    a.step();
+    b.step();
+    worst_ledger = std::max(worst_ledger, std::fabs(ledger(multi)));
+    worst_ledger_single = std::max(worst_ledger_single, std::fabs(ledger(single)));
+  }
   auto books = [&](Stepper& st) {
     FeBody& f = st.b;
     const std::vector<double> ux = f.vx, uy = f.vy, uz = f.vz;
@@ -98,11 +110,18 @@ TEST_CASE("Subcycling: a free nested block keeps its energy within 0.5 % and ste
                              << levels[4] << " of " << multi.elements() << "; updates per step " << updates_per_step
                              << "; books " << err_multi << " (single step " << err_single << "); hourglass "
                              << multi.energy().hourglass / e0 << " (single step " << single.energy().hourglass / e0
+                             << "); worst ledger reading " << worst_ledger << " (single step " << worst_ledger_single
                              << ")");
   // Measured: books +2.9e-3 (single step +1.8e-4; +1.4e-2 when the viscous
   // work was booked at the new force alone); hourglass work within 0.5 % of
-  // the single step's. The 0.5 % of issue 24 and 3 %.
+  // the single step's. The 0.5 % of issue 24 and 3 %. The ledger's reading
+  // between the levels' steps is rougher in this block, a third of whose
+  // energy goes into hourglass modes that swing within a coarse step:
+  // worst 2.2 % (single step 0.67 %; reading the half-step velocities as
+  // they are and the levels' energies as of their last update: 3.6 %).
+  // In the erosion cases it stays under 0.3 % (bench/subcycle.md).
   CHECK(std::fabs(err_multi) < 0.005);
+  CHECK(worst_ledger < 0.03);
   CHECK(multi.energy().hourglass == Approx(single.energy().hourglass).epsilon(0.03));
   CHECK(std::count_if(levels.begin(), levels.end(), [](std::size_t n) { return n > 0; }) >= 3);
   CHECK(updates_per_step < 0.7 * static_cast<double>(multi.elements()));
