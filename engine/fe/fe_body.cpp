@@ -498,9 +498,11 @@ std::vector<std::size_t> FeBody::elements_per_level() const {
 }
 
 void FeBody::refresh_level_lists() {
-  const std::size_t levels = level_time_.size();
-  level_elements_.assign(levels, {});
-  level_nodes_.assign(levels, {});
+  const std::size_t levels = level_time_.size();  // (cleared, not reallocated: it runs in the time loop)
+  level_elements_.resize(levels);
+  level_nodes_.resize(levels);
+  for (auto& l : level_elements_) l.clear();
+  for (auto& l : level_nodes_) l.clear();
   for (std::size_t a = 0; a < nodes(); ++a) level_nodes_[node_level_[a]].push_back(static_cast<std::int32_t>(a));
   for (std::size_t e = 0; e < elements(); ++e) {
     bool moves = false;
@@ -518,7 +520,8 @@ void FeBody::assign_levels(double dt_next) {
     while (L < top && std::ldexp(dt_next, L + 1) <= limit * (1 + 1e-12)) ++L;
     return L;
   };
-  std::vector<std::uint8_t> stable(E, 0);
+  std::vector<std::uint8_t>& stable = stable_level_;  // (sized once: this runs in the time loop)
+  stable.resize(E);
   for (std::size_t e = 0; e < E; ++e) stable[e] = static_cast<std::uint8_t>(alive[e] ? level_of(opt_.cfl * element_dt_[e]) : top);
   for (std::size_t a = 0; a < n; ++a) {
     int L = live_elements[a] > 0 ? top : 0;  // a node of no element stays fine (it may be hit)
@@ -655,21 +658,7 @@ void FeBody::kick_nodes(const std::int32_t* list, std::size_t count, int level, 
     }
     if (fcon_x[a] != 0.0 || fcon_y[a] != 0.0 || fcon_z[a] != 0.0) touched_[a] = 1;  // level 0 from the next assignment
     if (hanging_flag_[a]) continue;
-    const double* fd = &fdamp_[3 * a];
-    double F[3];
-    net_force(a, F);
-    double* v[3] = {&vx[a], &vy[a], &vz[a]};
-    const double inv_m = mass[a] > 0 ? 1.0 / mass[a] : 0.0;
-    double mean[3];
-    for (int d = 0; d < 3; ++d) {
-      const double old = *v[d];
-      if (!(fixed[a] & (1u << d))) *v[d] += ka * F[d] * inv_m;
-      mean[d] = 0.5 * (old + *v[d]);
-    }
-    wd += ka * (fd[0] * mean[0] + fd[1] * mean[1] + fd[2] * mean[2]);
-    wc += ka * (fcon_x[a] * mean[0] + fcon_y[a] * mean[1] + fcon_z[a] * mean[2]);
-    fext_x[a] = fext_y[a] = fext_z[a] = 0;
-    fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
+    kick_node(a, ka, wd, wc);
   }
   w_damp += wd;
   w_con += wc;
@@ -679,24 +668,7 @@ void FeBody::kick_nodes(const std::int32_t* list, std::size_t count, int level, 
 void FeBody::kick_subcycled(double dt_next) {
   const int due = due_level(kicks_);
   if (due == opt_.subcycle_levels) assign_levels(dt_next);  // all levels in step: new levels
-  // Hanging nodes due now: their forces to their masters (due with them).
-  for (std::size_t i = 0; i < mesh_.hanging.size(); ++i) {
-    const std::int32_t a = mesh_.hanging[i];
-    if (held[a] || node_level_[a] > due) continue;
-    for (int j = 0; j < 4; ++j) {
-      const std::int32_t b = mesh_.hanging_master[4 * i + j];
-      if (b < 0) continue;
-      const double w = mesh_.hanging_weight[4 * i + j];
-      fint_x_[b] += w * fint_x_[a]; fint_y_[b] += w * fint_y_[a]; fint_z_[b] += w * fint_z_[a];
-      fext_x[b] += w * fext_x[a]; fext_y[b] += w * fext_y[a]; fext_z[b] += w * fext_z[a];
-      fcon_x[b] += w * fcon_x[a]; fcon_y[b] += w * fcon_y[a]; fcon_z[b] += w * fcon_z[a];
-      for (int d = 0; d < 3; ++d) fdamp_[3 * b + d] += w * fdamp_[3 * a + d];
-    }
-    fint_x_[a] = fint_y_[a] = fint_z_[a] = 0;
-    fext_x[a] = fext_y[a] = fext_z[a] = 0;
-    fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
-    fdamp_[3 * a] = fdamp_[3 * a + 1] = fdamp_[3 * a + 2] = 0;
-  }
+  move_hanging_forces(due);  // (the hanging nodes due now; their masters are due with them)
   // Nodes between their steps: a force here would be lost (the guard).
   for (std::size_t L = static_cast<std::size_t>(due) + 1; L < level_nodes_.size(); ++L)
     for (std::int32_t a : level_nodes_[L])
@@ -710,18 +682,7 @@ void FeBody::kick_subcycled(double dt_next) {
   std::size_t held_hits = 0;
   for (int L = 0; L <= due; ++L)
     kick_nodes(level_nodes_[L].data(), level_nodes_[L].size(), L, dt_next, w_damp, w_con, held_hits);
-  for (std::size_t i = 0; i < mesh_.hanging.size(); ++i) {
-    const std::int32_t a = mesh_.hanging[i];
-    if (held[a] || node_level_[a] > due) continue;
-    double v[3] = {0, 0, 0};
-    for (int j = 0; j < 4; ++j) {
-      const std::int32_t b = mesh_.hanging_master[4 * i + j];
-      if (b < 0) continue;
-      const double w = mesh_.hanging_weight[4 * i + j];
-      v[0] += w * vx[b]; v[1] += w * vy[b]; v[2] += w * vz[b];
-    }
-    vx[a] = v[0]; vy[a] = v[1]; vz[a] = v[2];
-  }
+  follow_masters(due);
   energy_.boundary -= w_damp;
   energy_.contact_work += w_con;
   held_contacts_ += held_hits;
@@ -730,11 +691,6 @@ void FeBody::kick_subcycled(double dt_next) {
 }
 
 double FeBody::settle(double rate, double dt) {
-  if (!subcycled()) {
-    const double f = std::exp(-rate * dt), ke = kinetic_energy();
-    scale_velocities(f);
-    return (1.0 - f * f) * ke;
-  }
   // Both half-step velocities are scaled, so the velocity the ledger reads
   // (kinetic_energy_at) is scaled alike: it loses (1 - f^2) of its energy.
   double removed = 0;
@@ -768,19 +724,15 @@ void FeBody::add_node_mass(std::size_t a, double m) {
         if (mesh_.hanging_master[4 * i + j] >= 0) mass[mesh_.hanging_master[4 * i + j]] += mesh_.hanging_weight[4 * i + j] * m;
 }
 
-void FeBody::kick(double k, double dt_next) {
-  if (subcycled()) return kick_subcycled(dt_next);  // (k = half the last step and half dt_next at level 0)
-  const std::size_t n = nodes();
-  double w_damp = 0, w_con = 0;
-  std::size_t held_hits = 0;
-  // Hanging nodes' forces to their masters, each kind to its kind (so that
-  // the contact work is booked where it is done); serial: masters are shared.
-  const std::size_t nh = mesh_.hanging.size();
-  // A held hanging node stays put as every held node does (a clamp at the
-  // active region's cut, even where its masters move).
-  for (std::size_t i = 0; i < nh; ++i) {
+// Hanging nodes' forces to their masters, each kind to its kind (so that
+// the contact work is booked where it is done); serial: masters are shared.
+// A held hanging node stays put as every held node does (a clamp at the
+// active region's cut, even where its masters move). Subcycled: only the
+// hanging nodes of levels 0..due.
+void FeBody::move_hanging_forces(int due) {
+  for (std::size_t i = 0; i < mesh_.hanging.size(); ++i) {
     const std::int32_t a = mesh_.hanging[i];
-    if (held[a]) continue;
+    if (held[a] || (subcycled() && node_level_[a] > due)) continue;
     for (int j = 0; j < 4; ++j) {
       const std::int32_t b = mesh_.hanging_master[4 * i + j];
       if (b < 0) continue;
@@ -795,34 +747,13 @@ void FeBody::kick(double k, double dt_next) {
     fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
     fdamp_[3 * a] = fdamp_[3 * a + 1] = fdamp_[3 * a + 2] = 0;
   }
-#pragma omp parallel for schedule(static) reduction(+ : w_damp, w_con, held_hits)
-  for (std::size_t a = 0; a < n; ++a) {
-    if (held[a]) {  // at rest; a contact force here would do work nobody books
-      held_hits += (fcon_x[a] != 0.0) | (fcon_y[a] != 0.0) | (fcon_z[a] != 0.0);
-      fext_x[a] = fext_y[a] = fext_z[a] = 0;
-      fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
-      continue;
-    }
-    if (hanging_flag_[a]) continue;  // moves with its masters, below
-    const double* fd = &fdamp_[3 * a];
-    double F[3];
-    net_force(a, F);
-    double* v[3] = {&vx[a], &vy[a], &vz[a]};
-    const double inv_m = mass[a] > 0 ? 1.0 / mass[a] : 0.0;
-    double mean[3];
-    for (int d = 0; d < 3; ++d) {
-      const double old = *v[d];
-      if (!(fixed[a] & (1u << d))) *v[d] += k * F[d] * inv_m;
-      mean[d] = 0.5 * (old + *v[d]);
-    }
-    w_damp += k * (fd[0] * mean[0] + fd[1] * mean[1] + fd[2] * mean[2]);
-    w_con += k * (fcon_x[a] * mean[0] + fcon_y[a] * mean[1] + fcon_z[a] * mean[2]);
-    fext_x[a] = fext_y[a] = fext_z[a] = 0;
-    fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
-  }
-  for (std::size_t i = 0; i < nh; ++i) {
+}
+
+// A hanging node's velocity: its masters' interpolated (a linear field stays linear across the seam).
+void FeBody::follow_masters(int due) {
+  for (std::size_t i = 0; i < mesh_.hanging.size(); ++i) {
     const std::int32_t a = mesh_.hanging[i];
-    if (held[a]) continue;
+    if (held[a] || (subcycled() && node_level_[a] > due)) continue;
     double v[3] = {0, 0, 0};
     for (int j = 0; j < 4; ++j) {
       const std::int32_t b = mesh_.hanging_master[4 * i + j];
@@ -832,6 +763,44 @@ void FeBody::kick(double k, double dt_next) {
     }
     vx[a] = v[0]; vy[a] = v[1]; vz[a] = v[2];
   }
+}
+
+void FeBody::kick_node(std::size_t a, double k, double& w_damp, double& w_con) {
+  const double* fd = &fdamp_[3 * a];
+  double F[3];
+  net_force(a, F);
+  double* v[3] = {&vx[a], &vy[a], &vz[a]};
+  const double inv_m = mass[a] > 0 ? 1.0 / mass[a] : 0.0;
+  double mean[3];
+  for (int d = 0; d < 3; ++d) {
+    const double old = *v[d];
+    if (!(fixed[a] & (1u << d))) *v[d] += k * F[d] * inv_m;
+    mean[d] = 0.5 * (old + *v[d]);
+  }
+  w_damp += k * (fd[0] * mean[0] + fd[1] * mean[1] + fd[2] * mean[2]);
+  w_con += k * (fcon_x[a] * mean[0] + fcon_y[a] * mean[1] + fcon_z[a] * mean[2]);
+  fext_x[a] = fext_y[a] = fext_z[a] = 0;
+  fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
+}
+
+void FeBody::kick(double k, double dt_next) {
+  if (subcycled()) return kick_subcycled(dt_next);  // (k = half the last step and half dt_next at level 0)
+  const std::size_t n = nodes();
+  double w_damp = 0, w_con = 0;
+  std::size_t held_hits = 0;
+  move_hanging_forces(0);
+#pragma omp parallel for schedule(static) reduction(+ : w_damp, w_con, held_hits)
+  for (std::size_t a = 0; a < n; ++a) {
+    if (held[a]) {  // at rest; a contact force here would do work nobody books
+      held_hits += (fcon_x[a] != 0.0) | (fcon_y[a] != 0.0) | (fcon_z[a] != 0.0);
+      fext_x[a] = fext_y[a] = fext_z[a] = 0;
+      fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
+      continue;
+    }
+    if (hanging_flag_[a]) continue;  // moves with its masters, below
+    kick_node(a, k, w_damp, w_con);
+  }
+  follow_masters(0);
   energy_.boundary -= w_damp;
   energy_.contact_work += w_con;
   held_contacts_ += held_hits;

@@ -124,8 +124,9 @@ class FeBody {
   // counted (subcycle_hits) and the loop reports the step as unstable.
   bool subcycled() const { return opt_.subcycle_levels > 0; }
   void pin_finest(const std::vector<std::int32_t>& nodes);  // these nodes stay at level 0
-  // Settling after a kick whose next step is dt: v *= exp(-rate dt) (subcycled:
-  // the nodes just kicked, by exp(-rate 2^L dt)); returns the kinetic energy removed.
+  // Subcycled settling after a kick whose next step is dt: the nodes just
+  // kicked, v *= exp(-rate 2^L dt); returns the kinetic energy removed (the
+  // single-step loop scales all with scale_velocities).
   double settle(double rate, double dt);
   std::size_t subcycle_hits() const { return subcycle_hits_; }
   std::vector<std::size_t> elements_per_level() const;  // moving elements (all levels 0 when not subcycled)
@@ -164,6 +165,9 @@ class FeBody {
   void kick_nodes(const std::int32_t* list, std::size_t count, int level, double dt_next, double& w_damp,
                   double& w_con, std::size_t& held_hits);
   void kick_subcycled(double dt_next);
+  void kick_node(std::size_t a, double k, double& w_damp, double& w_con);  // v += k F / m, the work booked
+  void move_hanging_forces(int due);  // hanging nodes' forces to their masters
+  void follow_masters(int due);       // hanging nodes' velocities from their masters'
   void assign_levels(double dt_next);
   void refresh_level_lists();
   int due_level(long step) const;  // the levels 0..this are due at a step boundary
@@ -182,6 +186,7 @@ class FeBody {
   std::vector<std::int32_t> all_elements_;      // 0..E-1 (the blocks of the single-step loop)
   // Subcycling state.
   std::vector<std::uint8_t> node_level_, element_level_, pinned_, touched_;
+  std::vector<std::uint8_t> stable_level_;      // scratch of assign_levels: per element, its own stable level
   std::vector<double> element_dt_;              // per element: its step at its last update (no cfl)
   std::vector<double> q_last_;                  // per element: the bulk viscosity of its last update (the trapezoid)
   std::vector<double> node_kick_time_;          // per node: the time of its last kick

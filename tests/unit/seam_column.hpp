@@ -2,10 +2,12 @@
 // A test column across a 2:1 seam of the nested mesh (tests of the seam and
 // of subcycling, whose level interface lies there too).
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <initializer_list>
 #include <vector>
 
+#include "fe/fe_body.hpp"
 #include "fe/hex_mesh.hpp"
 
 namespace erosion::fe {
@@ -68,5 +70,60 @@ inline HexMesh seam_column(double h, int fine, int coarse) {
   return m;
 }
 
+
+
+// A P pulse down the seam column (60 fine elements of h = 10 um on 120
+// coarse ones), in 1-D strain (every node held in x and y): the top is
+// driven with v = -A sin^2(pi t / T) for T, 20 fine elements of travel (10
+// coarse), then held. A station 30 elements down, halfway to the seam, sees
+// the pulse go by, then what the seam sends back (60 elements of travel
+// later); the ratio of their integrals of v^2 is the reflected share of the
+// energy (the same impedance both ways).
+struct SeamPulse {
+  double incident = 0, reflected = 0;
+  std::size_t top_nodes = 0, station_nodes = 0;
+  bool stable = true;
+  std::vector<std::size_t> elements_per_level;
+};
+
+inline SeamPulse seam_pulse(const MaterialModel& m, const FeOptions& o) {
+  const double h = 10e-6, A = 0.5;
+  FeBody b(m, o, seam_column(h, 60, 120));
+  for (std::size_t a = 0; a < b.nodes(); ++a) b.fixed[a] = kNodeFixX | kNodeFixY;
+  std::vector<std::size_t> top, station;
+  for (std::size_t a = 0; a < b.nodes(); ++a) {
+    if (b.z[a] == 0.0) top.push_back(a);
+    if (std::fabs(b.z[a] + 30 * h) < 1e-3 * h) station.push_back(a);
+  }
+  SeamPulse out;
+  out.top_nodes = top.size();
+  out.station_nodes = station.size();
+  const double c = std::sqrt(m.wave_modulus() / m.rho0), T = 20 * h / c;
+  const double t_split = (30 + 20 + 30) * h / c;  // the pulse's tail is past, the reflection not yet back
+  const double t_end = t_split + (30 + 10) * h / c;
+  b.compute_forces(0.0, 0.0);
+  double t = 0, dt = b.stable_dt(), dt_prev = dt;
+  bool first = true;
+  while (t < t_end) {
+    b.kick(first ? 0.5 * dt : 0.5 * (dt_prev + dt), dt);
+    first = false;
+    const double th = t + 0.5 * dt;
+    const double v = th < T ? -A * std::pow(std::sin(M_PI * th / T), 2) : 0.0;
+    for (std::size_t a : top) { b.vz[a] = v; b.fixed[a] = kNodeFixX | kNodeFixY | kNodeFixZ; }
+    b.drift(dt);
+    t += dt;
+    if (!b.compute_forces(dt, t)) {
+      out.stable = false;
+      break;
+    }
+    double v2 = 0;
+    for (std::size_t a : station) v2 += b.vz[a] * b.vz[a];
+    (t < t_split ? out.incident : out.reflected) += v2 * dt;
+    dt_prev = dt;
+    dt = b.stable_dt();
+  }
+  out.elements_per_level = b.elements_per_level();
+  return out;
+}
 
 }  // namespace erosion::fe

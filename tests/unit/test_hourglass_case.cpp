@@ -56,8 +56,8 @@ TEST_CASE("Subcycling: the coarse five-impact case on the nested mesh gives the 
   REQUIRE(single.status == CaseStatus::ok);
   REQUIRE(multi.status == CaseStatus::ok);
   REQUIRE(multi.impacts.size() == single.impacts.size());
-  // Measured: peak forces within 0.3 %, rebound speeds within 0.05 %, the
-  // crater depth +0.9 % (the settling between impacts stops on the kinetic
+  // Measured: peak forces within 0.41 %, rebound speeds within 0.09 %, the
+  // crater depth +0.86 % (the settling between impacts stops on the kinetic
   // energy, at other times when it is read otherwise), books 0.05 % (single
   // step 0.05 %); the rate moves by 3.7 particle quanta (1.28 and 1.37
   // mg/g), the measure's noise, so it is not compared. Tolerances about

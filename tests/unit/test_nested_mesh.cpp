@@ -217,48 +217,13 @@ TEST_CASE("Nested block: a free elastic block keeps its energy across the seams"
 
 TEST_CASE("Nested block: a P pulse crossing a 2:1 seam reflects less than 1 % of its energy",
           "[verification][fe][nested]") {
-  // 1-D strain (every node held in x and y): the top is driven with
-  // v = -A sin^2(pi t / T) for T, 20 fine elements of travel (10 coarse),
-  // then held. A station 30 elements down, halfway to the seam, sees the
-  // pulse go by, then what the seam sends back (60 elements of travel
-  // later); the ratio of their integrals of v^2 is the reflected share of
-  // the energy (the same impedance both ways).
-  const MaterialModel m = elastic_ti64();
-  const double h = 10e-6, A = 0.5;
-  const int fine = 60, coarse = 120;
-  FeOptions o;
-  FeBody b(m, o, seam_column(h, fine, coarse));
-  for (std::size_t a = 0; a < b.nodes(); ++a) b.fixed[a] = kNodeFixX | kNodeFixY;
-  std::vector<std::size_t> top, station;
-  for (std::size_t a = 0; a < b.nodes(); ++a) {
-    if (b.z[a] == 0.0) top.push_back(a);
-    if (std::fabs(b.z[a] + 30 * h) < 1e-3 * h) station.push_back(a);
-  }
-  REQUIRE(top.size() == 9);
-  REQUIRE(station.size() == 9);
-  const double c = std::sqrt(m.wave_modulus() / m.rho0), T = 20 * h / c;
-  double incident = 0, reflected = 0, t = 0, dt = b.stable_dt(), dt_prev = dt;
-  const double t_split = (30 + 20 + 30) * h / c;  // the pulse's tail is past, the reflection not yet back
-  const double t_end = t_split + (30 + 10) * h / c;
-  b.compute_forces(0.0, 0.0);
-  bool first = true;
-  while (t < t_end) {
-    b.kick(first ? 0.5 * dt : 0.5 * (dt_prev + dt));
-    first = false;
-    const double th = t + 0.5 * dt;
-    const double v = th < T ? -A * std::pow(std::sin(M_PI * th / T), 2) : 0.0;
-    for (std::size_t a : top) { b.vz[a] = v; b.fixed[a] = kNodeFixX | kNodeFixY | kNodeFixZ; }
-    b.drift(dt);
-    t += dt;
-    REQUIRE(b.compute_forces(dt, t));
-    double v2 = 0;
-    for (std::size_t a : station) v2 += b.vz[a] * b.vz[a];
-    (t < t_split ? incident : reflected) += v2 * dt;
-    dt_prev = dt;
-    dt = b.stable_dt();
-  }
-  const double R = reflected / incident;
-  INFO("reflected share " << R << " (incident " << incident << ")");
-  REQUIRE(incident > 0);
+  // seam_column.hpp's pulse, one step for all.
+  const SeamPulse p = seam_pulse(elastic_ti64(), FeOptions{});
+  REQUIRE(p.top_nodes == 9);
+  REQUIRE(p.station_nodes == 9);
+  REQUIRE(p.stable);
+  const double R = p.reflected / p.incident;
+  INFO("reflected share " << R << " (incident " << p.incident << ")");
+  REQUIRE(p.incident > 0);
   CHECK(R < 0.01);  // measured 1.0e-4; without the hanging nodes' force transfer 0.34
 }

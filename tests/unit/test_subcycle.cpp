@@ -129,47 +129,17 @@ TEST_CASE("Subcycling: a free nested block keeps its energy within 0.5 % and ste
 
 TEST_CASE("Subcycling: a P pulse crossing a 2:1 seam and a level interface reflects less than 2 % of its energy",
           "[verification][fe][subcycle]") {
-  // The seam column of the nested-mesh test (1-D strain, fine elements h,
-  // coarse 2h): subcycled, the coarse elements step at twice the fine step
-  // (one coarse layer at the seam stays fine: its top nodes are masters).
-  // The station halfway to the seam sees the pulse, then what comes back.
-  const MaterialModel m = elastic_ti64();
-  const double h = 10e-6, A = 0.5;
-  const int fine = 60, coarse = 120;
+  // seam_column.hpp's pulse (1-D strain, fine elements h, coarse 2h),
+  // subcycled: the coarse elements step at twice the fine step (one coarse
+  // layer at the seam stays fine: its top nodes are masters).
   FeOptions o;
   o.subcycle_levels = 3;
-  FeBody b(m, o, seam_column(h, fine, coarse));
-  for (std::size_t a = 0; a < b.nodes(); ++a) b.fixed[a] = kNodeFixX | kNodeFixY;
-  std::vector<std::size_t> top, station;
-  for (std::size_t a = 0; a < b.nodes(); ++a) {
-    if (b.z[a] == 0.0) top.push_back(a);
-    if (std::fabs(b.z[a] + 30 * h) < 1e-3 * h) station.push_back(a);
-  }
-  const double c = std::sqrt(m.wave_modulus() / m.rho0), T = 20 * h / c;
-  const double t_split = (30 + 20 + 30) * h / c, t_end = t_split + (30 + 10) * h / c;
-  double incident = 0, reflected = 0, t = 0, dt = 0, dt_prev = 0;
-  b.compute_forces(0.0, 0.0);
-  dt = b.stable_dt();
-  bool first = true;
-  while (t < t_end) {
-    b.kick(first ? 0.5 * dt : 0.5 * (dt_prev + dt), dt);
-    first = false;
-    const double th = t + 0.5 * dt;
-    const double v = th < T ? -A * std::pow(std::sin(M_PI * th / T), 2) : 0.0;
-    for (std::size_t a : top) { b.vz[a] = v; b.fixed[a] = kNodeFixX | kNodeFixY | kNodeFixZ; }
-    b.drift(dt);
-    t += dt;
-    REQUIRE(b.compute_forces(dt, t));
-    double v2 = 0;
-    for (std::size_t a : station) v2 += b.vz[a] * b.vz[a];
-    (t < t_split ? incident : reflected) += v2 * dt;
-    dt_prev = dt;
-    dt = b.stable_dt();
-  }
-  const std::vector<std::size_t> levels = b.elements_per_level();
-  const double R = reflected / incident;
+  const SeamPulse p = seam_pulse(elastic_ti64(), o);
+  REQUIRE(p.stable);
+  const std::vector<std::size_t>& levels = p.elements_per_level;
+  const double R = p.reflected / p.incident;
   INFO("reflected share " << R << "; elements per level " << levels[0] << "/" << levels[1] << "/" << levels[2]);
-  REQUIRE(levels[1] >= static_cast<std::size_t>(coarse - 2));  // the coarse column steps at 2 dt
+  REQUIRE(levels[1] >= 118);  // the coarse column (120 elements) steps at 2 dt
   CHECK(R < 0.02);  // measured 1.8e-4 (single step 1.0e-4)
 }
 
