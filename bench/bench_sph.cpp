@@ -1,7 +1,8 @@
 // SPH particle-steps per second for a block of Ti-6Al-4V: the full update
 // (corrected velocity gradient, JC + damage + Mie-Grueneisen, artificial
 // viscosity and stress, ~57 neighbours). Not a test.
-//   build/bench/bench_sph [--lattice-order] [edge_particles...]   (default 22 46 100: ~1e4, 1e5, 1e6)
+//   build/bench/bench_sph [--lattice-order] [--threads T] [--steps S] [edge_particles...]
+//   (default edges 22 46 100: ~1e4, 1e5, 1e6; threads 1 and 2; steps 2e6 / particles, at least 5)
 // --lattice-order keeps the particles in their creation order (no reorder by cell).
 #include <omp.h>
 
@@ -53,16 +54,20 @@ double run(int edge, int threads, int steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<int> edges;
+  std::vector<int> edges, thread_counts = {1, 2};
+  int fixed_steps = 0;
   for (int a = 1; a < argc; ++a) {
-    if (std::string(argv[a]) == "--lattice-order") resort = false;
-    else edges.push_back(std::atoi(argv[a]));
+    const std::string arg = argv[a];
+    if (arg == "--lattice-order") resort = false;
+    else if (arg == "--threads" && a + 1 < argc) thread_counts = {std::atoi(argv[++a])};
+    else if (arg == "--steps" && a + 1 < argc) fixed_steps = std::atoi(argv[++a]);
+    else edges.push_back(std::atoi(arg.c_str()));
   }
   if (edges.empty()) edges = {22, 46, 100};
   std::printf("%10s %8s %22s %22s\n", "particles", "threads", "M particle-steps/s", "per thread");
   for (int e : edges)
-    for (int t : {1, 2}) {
-      const int steps = std::max(5, static_cast<int>(2e6 / (double(e) * e * e)));
+    for (int t : thread_counts) {
+      const int steps = fixed_steps > 0 ? fixed_steps : std::max(5, static_cast<int>(2e6 / (double(e) * e * e)));
       std::vector<double> r;
       for (int rep = 0; rep < 3; ++rep) r.push_back(run(e, t, steps));
       std::sort(r.begin(), r.end());

@@ -5,6 +5,7 @@ add_library(erosion_engine
   materials/material_model.cpp
   materials/material_path.cpp
   sph/particles.cpp
+  sph/artificial_stress.cpp
   sph/fragments.cpp
   sph/lattice.cpp
   sph/neighbour_list.cpp
@@ -31,8 +32,9 @@ add_library(erosion_engine
   driver/run_case.cpp
 )
 # The AVX2 element block and SPH pair sums pass 32-byte vectors between helpers of internal
-# linkage only, so GCC's note that their ABI differs without AVX is moot.
-set_source_files_properties(fe/fe_body.cpp sph/pair_sums.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+# linkage only, so GCC's note that their ABI differs without AVX is moot. No fused
+# multiply-add contraction: the AVX-512 paths must give the portable path's bits.
+set_source_files_properties(fe/fe_body.cpp sph/pair_sums.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
 target_include_directories(erosion_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(erosion_engine
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX

@@ -18,6 +18,7 @@ add_executable(erosion_tests
   unit/test_case_warnings.cpp
   unit/test_material_model.cpp
   unit/test_sph.cpp
+  unit/test_artificial_stress.cpp
   unit/test_nonlocal_damage.cpp
   unit/test_fe.cpp
   unit/test_fe_oblique_dampers.cpp

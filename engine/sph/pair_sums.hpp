@@ -1,15 +1,17 @@
 #pragma once
-// The two neighbour sums of an SPH step for one particle i, four pairs at a
-// time in GCC vector lanes (AVX2 where the processor has it, else the same
-// four-lane arithmetic as two SSE2 halves: the same roundings, no FMA, so
-// the same bits on every x86-64). Pair ranges are padded to a multiple of
-// four with j = i, whose separation is zero, so the padding adds exact zeros.
+// The two neighbour sums of an SPH step for one particle i, eight pairs at a
+// time in GCC vector lanes: AVX-512 where the processor has it, else the same
+// eight-lane arithmetic as two AVX2 or four SSE2 parts. The same roundings
+// (no FMA: the file is compiled without contraction) and one fixed order of
+// the lane sums give the same bits on every x86-64. Pair ranges are padded to
+// a multiple of eight with j = i, whose separation is zero, so the padding
+// adds exact zeros.
 #include <cstddef>
 #include <cstdint>
 
 namespace erosion::sph {
 
-constexpr std::size_t kPairLanes = 4;
+constexpr std::size_t kPairLanes = 8;
 
 // The per-particle records the neighbours read in the two passes (packed by
 // SphBody, one record per particle and ghost), as named offsets.
@@ -23,7 +25,15 @@ enum : std::size_t { x, y, z, volume, vx, vy, vz, mass, sound_speed, density, P,
 }
 constexpr std::size_t kGradStride = grad_rec::stride;
 constexpr std::size_t kForceStride = force_rec::stride;
-static_assert(kGradStride % kPairLanes == 0 && kForceStride % kPairLanes == 0, "records in whole groups of four");
+static_assert(kGradStride % 4 == 0 && kForceStride % 4 == 0, "records in whole groups of four");
+
+// The candidates nb[first_candidate, last_candidate) of particle i (record
+// rec_i) that are intact and closer than sqrt(support2), compacted into
+// pj[first..] with their r^2 in pw, in the candidates' order, then padded to
+// whole lanes with j = i and r^2 = support2. Returns the end of the padded range.
+std::size_t select_pairs(const double* rec, const std::int32_t* nb, std::size_t first_candidate,
+                         std::size_t last_candidate, std::int32_t i, double support2, std::int32_t* pj, double* pw,
+                         std::size_t first);
 
 struct GradientConstants {
   double inv_h;     // 1/h
@@ -62,7 +72,12 @@ void force_pair_sums(const double* rec, const std::int32_t* pj, const double* pw
                      std::size_t first, std::size_t last, const double* rec_i, const ForceConstants& c,
                      ForceSums& sums);
 
-// Tests: true keeps the portable path even where AVX2 is there (same bits expected).
-void set_portable_pair_sums(bool on);
+// The pair selection is scalar on every path: AVX-512 gathers and
+// compress-stores of the candidates measured slower here than the scalar loop.
+// Tests: the widest path the processor has (kWidest), or a narrower one
+// (same bits expected). Returns the path that will run.
+enum class PairPath { kPortable, kAvx2, kAvx512, kWidest };
+PairPath set_pair_path(PairPath path);
+const char* pair_path_name(PairPath path);
 
 }  // namespace erosion::sph

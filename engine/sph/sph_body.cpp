@@ -1,6 +1,5 @@
 #include "sph/sph_body.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <stdexcept>
 #include <cmath>
@@ -8,6 +7,7 @@
 #include <numeric>
 
 #include "core/permute.hpp"
+#include "sph/artificial_stress.hpp"
 #include "sph/pair_sums.hpp"
 #include "sph/wendland_kernel.hpp"
 
@@ -296,23 +296,10 @@ void SphBody::compute_velocity_gradient() {
       continue;
     }
     const double* ri = &rec[kGradStride * i];
-    const double xi = ri[grad_rec::x], yi = ri[grad_rec::y], zi = ri[grad_rec::z];
     // Keep the intact candidates inside the support (compacted, padded to
-    // whole lanes with i itself), then sum over them four at a time.
-    std::size_t out = first;
-    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
-      const std::int32_t j = nb[k];
-      const double* rj = &rec[kGradStride * j];
-      const double dx = rj[grad_rec::x] - xi, dy = rj[grad_rec::y] - yi, dz = rj[grad_rec::z] - zi;
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      pj[out] = j;
-      pw[out] = r2;
-      out += (r2 < support2) & (rj[grad_rec::intact] != 0.0);
-    }
-    while ((out - first) % kPairLanes) {
-      pj[out] = static_cast<std::int32_t>(i);
-      pw[out++] = support2;
-    }
+    // whole lanes with i itself), then sum over them eight at a time.
+    const std::size_t out = select_pairs(rec, nb, list_.begin(i), list_.end(i), static_cast<std::int32_t>(i),
+                                         support2, pj, pw, first);
     GradientSums sums;
     gradient_pair_sums(rec, pj, pw, pa, first, out, ri, kc, sums);
     const double* Ms = sums.M;  // xx xy xz yy yz zz
@@ -374,31 +361,15 @@ void SphBody::update_material(double dt) {
     cauchy_stress(i, s);
     store_stress_times_correction(i, s);
     p_.sound_speed[i] = model_.wave_speed(p_.mat.density[i]);
-    double* R = &p_.R[6 * i];
+    double* R = &p_.R[6 * i];  // xx yy zz xy yz zx
     std::fill(R, R + 6, 0.0);
     // Gershgorin: if every row's diagonal plus its off-diagonal magnitudes is
     // <= 0, no principal stress is tensile and R = 0 without the eigen-decomposition.
     const bool maybe_tensile = s[0] + std::fabs(s[1]) + std::fabs(s[2]) > 0 ||
                                s[4] + std::fabs(s[1]) + std::fabs(s[5]) > 0 ||
                                s[8] + std::fabs(s[2]) + std::fabs(s[5]) > 0;
-    if (as_on && maybe_tensile) {
-      // Gray et al. (2001): R^a = -eps sigma^a / rho^2 for tensile principal stresses.
-      Eigen::Matrix3d S;
-      S << s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8];
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-      es.computeDirect(S);
-      const double rho2 = p_.mat.density[i] * p_.mat.density[i];
-      Eigen::Vector3d d = es.eigenvalues();
-      bool any = false;
-      for (int a = 0; a < 3; ++a) {
-        d[a] = d[a] > 0.0 ? -opt_.artificial_stress * d[a] / rho2 : 0.0;
-        any = any || d[a] != 0.0;
-      }
-      if (any) {
-        const Eigen::Matrix3d Rm = es.eigenvectors() * d.asDiagonal() * es.eigenvectors().transpose();
-        R[0] = Rm(0, 0); R[1] = Rm(1, 1); R[2] = Rm(2, 2); R[3] = Rm(0, 1); R[4] = Rm(1, 2); R[5] = Rm(2, 0);
-      }
-    }
+    if (as_on && maybe_tensile)
+      artificial_stress(s, opt_.artificial_stress / (p_.mat.density[i] * p_.mat.density[i]), R);
   }
   // The averaged increments; a point failing here still exerts this step's
   // stress (sigma C above), and drops out from the next step on.

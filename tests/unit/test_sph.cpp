@@ -392,14 +392,14 @@ TEST_CASE("Settling damps the target to rest and books exactly the kinetic energ
   CHECK(s.energy().kinetic_target < 0.05 * ke0);
 }
 
-TEST_CASE("The AVX2 pair sums give the same bits as the portable ones", "[sph]") {
-  // Both sum the same four lanes in the same order with the same roundings
-  // (no FMA in either), so AVX2 is a speed-up only. A plastic half-model
-  // impact: ghosts, artificial stress in the tensile rim, padded pair ranges.
-  if (!__builtin_cpu_supports("avx2")) WARN("no AVX2 on this processor: both runs take the portable path");
+TEST_CASE("The AVX2 and AVX-512 pair sums give the same bits as the portable ones", "[sph]") {
+  // All paths sum the same eight lanes in the same order with the same
+  // roundings (no FMA in any), so the wide paths are a speed-up only. A
+  // plastic half-model impact: ghosts, artificial stress in the tensile rim,
+  // padded pair ranges, pairs selected eight at a time.
   const MaterialModel m = MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json"));
-  auto simulate = [&](bool portable) {
-    set_portable_pair_sums(portable);
+  auto simulate = [&](PairPath path) {
+    const PairPath ran = set_pair_path(path);
     SphOptions o;
     o.spacing = 1e-5;
     o.symmetry_y = true;
@@ -409,23 +409,32 @@ TEST_CASE("The AVX2 pair sums give the same bits as the portable ones", "[sph]")
     s->add_sphere(b);
     s->initialize();
     for (int k = 0; k < 500; ++k) REQUIRE(s->step().ok);
-    set_portable_pair_sums(false);
-    return s;
+    set_pair_path(PairPath::kWidest);
+    return std::make_pair(ran, std::move(s));
   };
-  const auto portable = simulate(true), wide = simulate(false);
-  const Particles &a = portable->particles(), &b = wide->particles();
+  const auto portable = simulate(PairPath::kPortable);
+  REQUIRE(portable.first == PairPath::kPortable);
+  const Particles& a = portable.second->particles();
   double peak_strain = 0;
   for (std::size_t i = 0; i < a.n_real; ++i) peak_strain = std::max(peak_strain, a.mat.plastic_strain[i]);
   INFO("largest plastic strain " << peak_strain);
   CHECK(peak_strain > 0.05);  // the impact did yield the target
-  CHECK(a.x == b.x);
-  CHECK(a.vz == b.vz);
-  CHECK(a.mat.plastic_strain == b.mat.plastic_strain);
-  CHECK(a.mat.damage == b.mat.damage);
-  CHECK(a.mat.sxy == b.mat.sxy);
-  CHECK(portable->energy().total() == wide->energy().total());
-  CHECK(portable->dt() == wide->dt());
-  CHECK(portable->spheres()[0].z == wide->spheres()[0].z);
+  for (PairPath path : {PairPath::kAvx2, PairPath::kAvx512}) {
+    const auto wide = simulate(path);
+    if (wide.first != path) {
+      WARN("no " << pair_path_name(path) << " on this processor: compared " << pair_path_name(wide.first) << " instead");
+    }
+    INFO(pair_path_name(wide.first) << " against the portable path");
+    const Particles& b = wide.second->particles();
+    CHECK(a.x == b.x);
+    CHECK(a.vz == b.vz);
+    CHECK(a.mat.plastic_strain == b.mat.plastic_strain);
+    CHECK(a.mat.damage == b.mat.damage);
+    CHECK(a.mat.sxy == b.mat.sxy);
+    CHECK(portable.second->energy().total() == wide.second->energy().total());
+    CHECK(portable.second->dt() == wide.second->dt());
+    CHECK(portable.second->spheres()[0].z == wide.second->spheres()[0].z);
+  }
 }
 
 TEST_CASE("Neighbour list on a limited grid: debris far outside falls into the boundary cells, the pairs stay exact",
