@@ -13,7 +13,7 @@ namespace {
 
 constexpr int kFaceNodes[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
 
-// N doubles in a GCC vector, one element per lane (SSE2 for 2, AVX for 4).
+// N doubles in a GCC vector, one element per lane (SSE2 for 2, AVX for 4, AVX-512 for 8).
 template <int N>
 struct LanesOf;
 template <>
@@ -23,6 +23,10 @@ struct LanesOf<2> {
 template <>
 struct LanesOf<4> {
   typedef double type __attribute__((vector_size(32)));
+};
+template <>
+struct LanesOf<8> {
+  typedef double type __attribute__((vector_size(64)));
 };
 
 // Lane-wise max as std::max (b only if a < b), for doubles and GCC vectors.
@@ -157,8 +161,20 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
 }
 
 int FeBody::lanes() const {
-  static const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
-  return opt_.element_lanes == 2 || !cpu_has_avx2 ? 2 : 4;
+  static const int widest = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") ? 8
+                            : __builtin_cpu_supports("avx2")                                        ? 4
+                                                                                                    : 2;
+  return opt_.element_lanes > 0 ? std::min(opt_.element_lanes, widest) : widest;
+}
+
+void FeBody::update_element_block_any(int lanes, const std::int32_t* ids, std::size_t count, double dt,
+                                      double& best_dt, int& erode_count, ElementFlags& flags) {
+  if (lanes == 8)
+    update_element_block_avx512(ids, count, dt, best_dt, erode_count, flags);
+  else if (lanes == 4)
+    update_element_block_avx2(ids, count, dt, best_dt, erode_count, flags);
+  else
+    update_element_block<2>(ids, count, dt, best_dt, erode_count, flags);
 }
 
 void FeBody::refresh_blocks() {
@@ -394,6 +410,12 @@ __attribute__((target("avx2"), flatten)) void FeBody::update_element_block_avx2(
   update_element_block<4>(ids, count, dt, best_dt, erode_count, flags);
 }
 
+// Eight elements wide with AVX-512 (also no FMA: the file is compiled without contraction).
+__attribute__((target("avx512f,avx512vl"), flatten)) void FeBody::update_element_block_avx512(
+    const std::int32_t* ids, std::size_t count, double dt, double& best_dt, int& erode_count, ElementFlags& flags) {
+  update_element_block<8>(ids, count, dt, best_dt, erode_count, flags);
+}
+
 bool FeBody::distortion(const ElementFlags& flags, double time) {
   if (flags.bad >= 0) {
     char buf[200];
@@ -458,10 +480,7 @@ bool FeBody::compute_forces(double dt, double time) {
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t first = static_cast<std::size_t>(block_list[b]) * lanes;
     const std::size_t count = std::min<std::size_t>(lanes, E - first);
-    if (lanes == 4)
-      update_element_block_avx2(ids + first, count, dt, best_dt, erode_count, flags);
-    else
-      update_element_block<2>(ids + first, count, dt, best_dt, erode_count, flags);
+    update_element_block_any(lanes, ids + first, count, dt, best_dt, erode_count, flags);
   }
   element_updates_ += static_cast<double>(computed_elements());
   if (distortion(flags, time)) return false;
@@ -577,10 +596,7 @@ double FeBody::update_elements(const std::vector<std::int32_t>& list, double dt,
 #pragma omp parallel for schedule(static) reduction(min : best_dt) reduction(+ : eroding)
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t first = b * lanes, k = std::min(lanes, count - first);
-    if (lanes == 4)
-      update_element_block_avx2(ids + first, k, dt, best_dt, eroding, flags);
-    else
-      update_element_block<2>(ids + first, k, dt, best_dt, eroding, flags);
+    update_element_block_any(static_cast<int>(lanes), ids + first, k, dt, best_dt, eroding, flags);
   }
   erode_count += eroding;
   element_updates_ += static_cast<double>(count);

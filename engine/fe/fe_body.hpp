@@ -30,7 +30,7 @@ struct FeOptions {
   double min_volume_ratio = 0.02;  // V / V0 below this: collapsing element (unstable)
   double min_length_ratio = 0.05;  // critical length / its initial value below this: crushed element (unstable)
   bool dampers = true;             // viscous dampers on the mesh's boundary faces
-  int element_lanes = 0;           // elements per block of the element loop: 0 = widest the CPU runs (4 with AVX2), 2 = portable SSE2
+  int element_lanes = 0;           // elements per block of the element loop: 0 = widest the CPU runs (8 with AVX-512, 4 with AVX2), 2 = portable SSE2, 4 = at most AVX2
   // Multi-time-step mesh (subcycling): an element is updated every 2^L
   // steps of the loop, L <= this, as its stable step allows; 0: every
   // element every step (the single-step loop, bit for bit).
@@ -156,6 +156,10 @@ class FeBody {
                             ElementFlags& flags);
   void update_element_block_avx2(const std::int32_t* ids, std::size_t count, double dt, double& best_dt,
                                  int& erode_count, ElementFlags& flags);
+  void update_element_block_avx512(const std::int32_t* ids, std::size_t count, double dt, double& best_dt,
+                                   int& erode_count, ElementFlags& flags);
+  void update_element_block_any(int lanes, const std::int32_t* ids, std::size_t count, double dt, double& best_dt,
+                                int& erode_count, ElementFlags& flags);
   // Runs the element blocks of `list` (element ids) at step dt; returns the smallest element step (no cfl).
   double update_elements(const std::vector<std::int32_t>& list, double dt, int& erode_count, ElementFlags& flags);
   bool distortion(const ElementFlags& flags, double time);  // why_ from the flags; true if any

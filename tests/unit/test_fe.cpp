@@ -496,11 +496,13 @@ TEST_CASE("Dampers on every face of a uniform block only take energy out, also a
   CHECK(left + w.boundary + w.hourglass + w.viscous == Approx(e0).epsilon(0.02));  // and booked
 }
 
-TEST_CASE("The four-lane AVX2 element loop gives the same bits as the portable two-lane loop", "[fe]") {
-  // Lanes do per element exactly the scalar operations (no FMA in either), so
-  // the wider loop is a speed-up only. 7 x 7 x 7 = 343 elements: the last
-  // block of four has one element. A plastic shear (largest strain 0.12).
-  if (!__builtin_cpu_supports("avx2")) WARN("no AVX2 on this processor: both runs take the portable loop");
+TEST_CASE("The four-lane AVX2 and eight-lane AVX-512 element loops give the same bits as the portable two-lane loop",
+          "[fe]") {
+  // Lanes do per element exactly the scalar operations (no FMA in any), so
+  // the wider loops are a speed-up only. 7 x 7 x 7 = 343 elements: the last
+  // block of four has three elements, of eight seven. A plastic shear (largest strain 0.12).
+  if (!__builtin_cpu_supports("avx2")) WARN("no AVX2 on this processor: the runs take the portable loop");
+  if (!__builtin_cpu_supports("avx512f")) WARN("no AVX-512 on this processor: the widest run takes four lanes or two");
   const MaterialModel model =
       MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json"));
   const double e = 10e-6;
@@ -517,17 +519,21 @@ TEST_CASE("The four-lane AVX2 element loop gives the same bits as the portable t
     run(b, 600 * b.stable_dt(), [](double) {}, [](double) {});
     return b;
   };
-  const FeBody two = simulate(2), wide = simulate(0);
+  const FeBody two = simulate(2);
   double peak_strain = 0;
   for (double p : two.mat.plastic_strain) peak_strain = std::max(peak_strain, p);
   INFO("largest plastic strain " << peak_strain);
   CHECK(peak_strain > 0.05);  // the shear did yield the block
-  CHECK(two.x == wide.x);
-  CHECK(two.vx == wide.vx);
-  CHECK(two.vz == wide.vz);
-  CHECK(two.mat.plastic_strain == wide.mat.plastic_strain);
-  CHECK(two.mat.damage == wide.mat.damage);
-  CHECK(two.mat.sxy == wide.mat.sxy);
-  CHECK(two.energy().hourglass == wide.energy().hourglass);
-  CHECK(two.stable_dt() == wide.stable_dt());
+  for (int lanes : {4, 0}) {
+    const FeBody wide = simulate(lanes);
+    INFO("lanes option " << lanes);
+    CHECK(two.x == wide.x);
+    CHECK(two.vx == wide.vx);
+    CHECK(two.vz == wide.vz);
+    CHECK(two.mat.plastic_strain == wide.mat.plastic_strain);
+    CHECK(two.mat.damage == wide.mat.damage);
+    CHECK(two.mat.sxy == wide.mat.sxy);
+    CHECK(two.energy().hourglass == wide.energy().hourglass);
+    CHECK(two.stable_dt() == wide.stable_dt());
+  }
 }
