@@ -2,7 +2,8 @@
 // update (volume gradient, strain rate, Johnson-Cook + damage +
 // Mie-Grueneisen, bulk viscosity, viscous hourglass, element step) plus the
 // node gather, kick and drift. Not a test.
-//   build/bench/bench_fe [edge_elements...]   (default 22 46 100: ~1e4, 1e5, 1e6)
+//   build/bench/bench_fe [--threads T] [--plastic] [edge_elements...]
+//   (default edges 22 46 100: ~1e4, 1e5, 1e6; threads 1 and 2; both states, or the plastic one only)
 #include <omp.h>
 
 #include <algorithm>
@@ -57,13 +58,19 @@ double run(int edge, int threads, int steps, bool plastic) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<int> edges;
-  for (int a = 1; a < argc; ++a) edges.push_back(std::atoi(argv[a]));
+  std::vector<int> edges, thread_counts = {1, 2};
+  std::vector<bool> states = {false, true};
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--threads" && a + 1 < argc) thread_counts = {std::atoi(argv[++a])};
+    else if (arg == "--plastic") states = {true};
+    else edges.push_back(std::atoi(arg.c_str()));
+  }
   if (edges.empty()) edges = {22, 46, 100};
   std::printf("%10s %8s %8s %22s %22s\n", "elements", "state", "threads", "M element-steps/s", "per thread");
   for (int e : edges)
-    for (bool plastic : {false, true})
-      for (int t : {1, 2}) {
+    for (bool plastic : states)
+      for (int t : thread_counts) {
         const int steps = std::max(5, static_cast<int>(4e6 / (double(e) * e * e)));
         std::vector<double> r;
         for (int rep = 0; rep < 3; ++rep) r.push_back(run(e, t, steps, plastic));

@@ -56,6 +56,8 @@ void write_case_attributes(H5::Group& g, const SweepCase& c, const CaseResult& r
   write_attr(g, "velocity_m_s", c.spec.velocity_m_s);
   write_attr(g, "wall_time_s", r.wall_time_s);
   write_attr(g, "steps", r.steps);
+  for (std::size_t k = 0; k < kLoopPhaseNames.size(); ++k)
+    write_attr(g, std::string("phase_time_") + kLoopPhaseNames[k] + "_s", r.phase_times.seconds[k]);
   write_attr(g, "crater_depth_m", r.crater_depth_m);
   write_attr(g, "lip_height_m", r.lip_height_m);
   write_attr(g, "pile_up_volume_m3", r.pile_up_volume_m3);
@@ -192,6 +194,8 @@ std::optional<StoredCase> read_case_file(const std::string& dir, const SweepCase
     r.pile_up_volume_m3 = optional("pile_up_volume_m3");
     r.crater_volume_m3 = optional("crater_volume_m3");
     r.plastic_volume_m3 = optional("plastic_volume_m3");
+    for (std::size_t k = 0; k < kLoopPhaseNames.size(); ++k)  // absent in older files
+      r.phase_times.seconds[k] = optional((std::string("phase_time_") + kLoopPhaseNames[k] + "_s").c_str());
     r.impacting_mass_per_impact_kg = read_attr_double(g, "impacting_mass_per_impact_kg");
     r.loss_quantum_kg = optional("loss_quantum_kg");
     r.energy_balance_error = read_attr_double(g, "energy_balance_error");

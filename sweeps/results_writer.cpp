@@ -388,6 +388,12 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
                          {"max_indentation_m", num(im.max_indentation_m)},
                          {"mass_loss_mg", im.mass_loss_kg * 1e6},
                          {"fragments", im.fragments}});
+    // Wall time per phase of the step: discretised tiers, from files that have it.
+    json phases = nullptr;
+    if (r.particles + r.elements > 0 && std::isfinite(r.phase_times.seconds[0])) {
+      phases = json::object();
+      for (std::size_t k = 0; k < kLoopPhaseNames.size(); ++k) phases[kLoopPhaseNames[k]] = r.phase_times.seconds[k];
+    }
     const std::string& ran_by = stored[i].code_version.empty() ? code_version : stored[i].code_version;
     ++case_versions[ran_by];
     jcases.push_back({{"id", cases[i].spec.id},
@@ -412,6 +418,7 @@ json write_results(const std::string& dir, const SweepSpec& spec, const std::vec
                       {"plastic_volume_m3", num(r.plastic_volume_m3)},
                       {"wall_time_s", r.wall_time_s},
                       {"steps", r.steps},
+                      {"phase_time_s", phases},
                       {"impacts", impacts},
                       {"diagnostics", r.diagnostics},
                       {"warnings", warnings},

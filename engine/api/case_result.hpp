@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/phase_times.hpp"
+
 namespace erosion {
 
 constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
@@ -57,6 +59,7 @@ struct CaseResult {
   double plastic_volume_m3 = kNotComputed;
   double wall_time_s = 0;
   long long steps = 0;                           // integrator steps, all impacts
+  PhaseTimes phase_times;                        // discretised tiers: wall time per phase of the step (core/phase_times.hpp)
   // Discretised tiers only (NaN / empty otherwise).
   std::vector<double> cumulative_detached_mass_kg;  // intact material cut off from the target
   double loss_quantum_kg = kNotComputed;           // the mass of one particle or element of the spacing (whole target)

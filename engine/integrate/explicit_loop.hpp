@@ -22,6 +22,7 @@
 #include "coupling/tie.hpp"
 #include "fe/fe_body.hpp"
 #include "integrate/energy_ledger.hpp"
+#include "core/phase_times.hpp"
 #include "materials/material_model.hpp"
 #include "sph/sph_body.hpp"
 
@@ -86,6 +87,8 @@ class ExplicitLoop {
   // 1 / settling rate, the kinetic energy the out-of-balance forces would
   // give from rest within one damping time. Small only at equilibrium.
   double settling_out_of_balance_energy() const;
+  // Wall time per phase of step(), since the start or the last resume.
+  const PhaseTimes& phase_times() const { return phase_times_; }
 
  private:
   // The phases of a step, in order.
@@ -116,6 +119,7 @@ class ExplicitLoop {
   double settling_rate_ = 0;  // [1/s]
   std::vector<std::uint8_t> damped_;  // per real particle, while settling
   std::vector<std::uint8_t> scratch8_;
+  PhaseTimes phase_times_;
 };
 
 }  // namespace erosion

@@ -460,6 +460,7 @@ CaseResult ImpactRun::run() {
   // The totals, also of a case that stopped early.
   const ExplicitLoop& loop = *model_.loop;
   r_.steps = loop.steps();
+  r_.phase_times = loop.phase_times();
   r_.energy_balance_error = worst_error_;
   {
     const EnergyLedger& e = loop.energy();

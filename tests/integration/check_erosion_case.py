@@ -47,11 +47,11 @@ check(rate is not None and abs(slope - rate) <= 1e-9 * abs(slope), f"rate {rate}
 
 
 def numbers(c):
-    """Every number of a case except the wall time, flattened."""
+    """Every number of a case except the wall times (the case's and its phases'), flattened."""
     out = []
 
     def walk(x, key):
-        if key == "wall_time_s":
+        if key in ("wall_time_s", "phase_time_s"):
             return
         if isinstance(x, dict):
             for k in sorted(x):

@@ -4,7 +4,7 @@
     same_summary.py DIR_A DIR_B
 
 Resumed, sharded and MPI runs must give an uninterrupted run's summary; only
-the cases' and the run's wall times may differ.
+the cases' and the run's wall times (and the cases' wall time per phase) may differ.
 """
 import json
 import sys
@@ -12,7 +12,7 @@ import sys
 
 def strip(x):
     if isinstance(x, dict):
-        return {k: strip(v) for k, v in x.items() if k != "wall_time_s"}
+        return {k: strip(v) for k, v in x.items() if k not in ("wall_time_s", "phase_time_s")}
     if isinstance(x, list):
         return [strip(v) for v in x]
     return x
