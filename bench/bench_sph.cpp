@@ -1,8 +1,12 @@
 // SPH particle-steps per second for a block of Ti-6Al-4V: the full update
 // (corrected velocity gradient, JC + damage + Mie-Grueneisen, artificial
-// viscosity and stress, ~57 neighbours). Not a test.
-//   build/bench/bench_sph [--lattice-order] [--threads T] [--steps S] [edge_particles...]
-//   (default edges 22 46 100: ~1e4, 1e5, 1e6; threads 1 and 2; steps 2e6 / particles, at least 5)
+// viscosity and stress, ~57 neighbours) in a block sheared to yield. Not a test.
+//   build/bench/bench_sph [--lattice-order] [--threads T] [--steps S] [--amplitude A] [edge_particles...]
+//   (default edges 22 46 100: ~1e4, 1e5, 1e6; threads 1 and 2; steps 2e6 / particles, at least 5;
+//   velocity amplitudes x A, default 3). The last column: the share of the particles that have yielded
+//   by the end. At A = 1 (20 m/s) the standing shear wave's stress stays below the yield stress
+//   (about rho c_s v = 270 MPa against A_JC / sqrt(3) = 500 MPa) and nothing yields; at A = 3, after
+//   30 untimed steps, the timed steps run the plastic return mapping in part of the block.
 // --lattice-order keeps the particles in their creation order (no reorder by cell).
 #include <omp.h>
 
@@ -25,8 +29,13 @@ using namespace erosion::sph;
 namespace {
 
 bool resort = true;
+double amplitude = 3.0;
 
-double run(int edge, int threads, int steps) {
+struct Rate {
+  double per_s, yielded;  // particle-steps/s; share of particles with plastic strain > 0 at the end
+};
+
+Rate run(int edge, int threads, int steps) {
   omp_set_num_threads(threads);
   const MaterialData mat = load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json");
   const MaterialModel model = MaterialModel::from(mat);
@@ -40,15 +49,17 @@ double run(int edge, int threads, int steps) {
   Particles& p = body.particles();
   // A shear-and-compression velocity field strong enough to yield the block.
   for (std::size_t i = 0; i < p.n_real; ++i) {
-    p.vx[i] = 20.0 * std::sin(2 * M_PI * p.z[i] / L);
-    p.vz[i] = -10.0 * std::sin(2 * M_PI * p.x[i] / L);
+    p.vx[i] = amplitude * 20.0 * std::sin(2 * M_PI * p.z[i] / L);
+    p.vz[i] = -amplitude * 10.0 * std::sin(2 * M_PI * p.x[i] / L);
   }
   s.initialize();
-  for (int k = 0; k < 3; ++k) s.step();  // warm-up
+  for (int k = 0; k < 30; ++k) s.step();  // warm-up: the shear stress builds up to yield
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < steps; ++k) s.step();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return p.n_real * double(steps) / wall;
+  std::size_t yielded = 0;
+  for (std::size_t i = 0; i < p.n_real; ++i) yielded += p.mat.plastic_strain[i] > 0.0;
+  return {p.n_real * double(steps) / wall, double(yielded) / double(p.n_real)};
 }
 
 }  // namespace
@@ -61,17 +72,19 @@ int main(int argc, char** argv) {
     if (arg == "--lattice-order") resort = false;
     else if (arg == "--threads" && a + 1 < argc) thread_counts = {std::atoi(argv[++a])};
     else if (arg == "--steps" && a + 1 < argc) fixed_steps = std::atoi(argv[++a]);
+    else if (arg == "--amplitude" && a + 1 < argc) amplitude = std::atof(argv[++a]);
     else edges.push_back(std::atoi(arg.c_str()));
   }
   if (edges.empty()) edges = {22, 46, 100};
-  std::printf("%10s %8s %22s %22s\n", "particles", "threads", "M particle-steps/s", "per thread");
+  std::printf("%10s %8s %22s %22s %10s\n", "particles", "threads", "M particle-steps/s", "per thread", "yielded");
   for (int e : edges)
     for (int t : thread_counts) {
       const int steps = fixed_steps > 0 ? fixed_steps : std::max(5, static_cast<int>(2e6 / (double(e) * e * e)));
-      std::vector<double> r;
+      std::vector<Rate> r;
       for (int rep = 0; rep < 3; ++rep) r.push_back(run(e, t, steps));
-      std::sort(r.begin(), r.end());
-      std::printf("%10d %8d %22.3f %22.3f\n", e * e * e, t, r[1] / 1e6, r[1] / 1e6 / t);
+      std::sort(r.begin(), r.end(), [](const Rate& a, const Rate& b) { return a.per_s < b.per_s; });
+      std::printf("%10d %8d %22.3f %22.3f %9.1f%%\n", e * e * e, t, r[1].per_s / 1e6, r[1].per_s / 1e6 / t,
+                  100.0 * r[1].yielded);
       std::fflush(stdout);
     }
   return 0;
