@@ -6,6 +6,34 @@
 
 namespace erosion {
 
+namespace {
+
+// A sphere's resultant and torque (six sums) over points [0, n): each chunk
+// of kChunk points summed in order, then the chunks in order, so the bits do
+// not depend on the thread count (an OpenMP reduction's order does; a
+// resultant that changed in the last bit with the threads changed the run).
+// per_point(i, sums) adds point i's terms.
+template <class PerPoint>
+void resultant(std::size_t n, PerPoint&& per_point, double out[6]) {
+  constexpr std::size_t kChunk = 512;
+  thread_local std::vector<double> partial;  // grows once, reused
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  if (partial.size() < 6 * chunks) partial.resize(6 * chunks);
+  double* part = partial.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    double s[6] = {0, 0, 0, 0, 0, 0};
+    const std::size_t last = std::min(n, (c + 1) * kChunk);
+    for (std::size_t i = c * kChunk; i < last; ++i) per_point(i, s);
+    std::copy(s, s + 6, part + 6 * c);
+  }
+  std::fill(out, out + 6, 0.0);
+  for (std::size_t c = 0; c < chunks; ++c)
+    for (int k = 0; k < 6; ++k) out[k] += part[6 * c + k];
+}
+
+}  // namespace
+
 void reset_sphere_forces(std::vector<RigidSphere>& spheres) {
   for (auto& s : spheres) {
     s.fx = s.fy = s.fz = 0;
@@ -22,25 +50,24 @@ void contact_spheres_particles(std::vector<RigidSphere>& spheres, sph::Particles
   for (auto& s : spheres) {
     if (!s.active) continue;
     const double reach = s.radius + thickness;
-    double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
-#pragma omp parallel for schedule(static) reduction(+ : Fx, Fy, Fz, Tx, Ty, Tz)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (p.mat.failed[i]) continue;
+    double sums[6];  // -F on the points (the sphere's resultant), then its torque
+    resultant(n, [&](std::size_t i, double* S) {
+      if (p.mat.failed[i]) return;
       const double x[3] = {p.x[i], p.y[i], p.z[i]}, v[3] = {p.vx[i], p.vy[i], p.vz[i]};
       PointContact c;
-      if (!penalty_contact(s, reach, k_over_m, o.friction, dt, x, v, p.mass[i], c)) continue;
+      if (!penalty_contact(s, reach, k_over_m, o.friction, dt, x, v, p.mass[i], c)) return;
       if (o.friction > 0.0) {
-        Tx += c.torque[0];
-        Ty += c.torque[1];
-        Tz += c.torque[2];
+        S[3] += c.torque[0];
+        S[4] += c.torque[1];
+        S[5] += c.torque[2];
       }
       fcon[3 * i] = c.f[0]; fcon[3 * i + 1] = c.f[1]; fcon[3 * i + 2] = c.f[2];
       p.ax[i] += c.f[0] / p.mass[i];
       p.ay[i] += c.f[1] / p.mass[i];
       p.az[i] += c.f[2] / p.mass[i];
-      Fx -= c.f[0]; Fy -= c.f[1]; Fz -= c.f[2];
-    }
-    double F[3] = {Fx, Fy, Fz}, T[3] = {Tx, Ty, Tz};
+      S[0] -= c.f[0]; S[1] -= c.f[1]; S[2] -= c.f[2];
+    }, sums);
+    double F[3] = {sums[0], sums[1], sums[2]}, T[3] = {sums[3], sums[4], sums[5]};
     if (half_model) mirror_sphere_resultant(F, T);
     s.fx += F[0]; s.fy += F[1]; s.fz += F[2];
     s.tx += T[0]; s.ty += T[1]; s.tz += T[2];
@@ -53,22 +80,21 @@ void contact_spheres_nodes(std::vector<RigidSphere>& spheres, fe::FeBody& mesh, 
   const double k_over_m = o.node_stiffness / (dt * dt);
   for (auto& s : spheres) {
     if (!s.active) continue;
-    double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
-#pragma omp parallel for schedule(static) reduction(+ : Fx, Fy, Fz, Tx, Ty, Tz)
-    for (std::size_t a = 0; a < n; ++a) {
-      if (mesh.live_elements[a] == 0) continue;
+    double sums[6];
+    resultant(n, [&](std::size_t a, double* S) {
+      if (mesh.live_elements[a] == 0) return;
       const double x[3] = {mesh.x[a], mesh.y[a], mesh.z[a]}, v[3] = {mesh.vx[a], mesh.vy[a], mesh.vz[a]};
       PointContact c;
-      if (!penalty_contact(s, s.radius, k_over_m, o.friction, dt, x, v, mesh.mass[a], c)) continue;
+      if (!penalty_contact(s, s.radius, k_over_m, o.friction, dt, x, v, mesh.mass[a], c)) return;
       if (o.friction > 0.0) {
-        Tx += c.torque[0];
-        Ty += c.torque[1];
-        Tz += c.torque[2];
+        S[3] += c.torque[0];
+        S[4] += c.torque[1];
+        S[5] += c.torque[2];
       }
       mesh.fcon_x[a] += c.f[0]; mesh.fcon_y[a] += c.f[1]; mesh.fcon_z[a] += c.f[2];
-      Fx -= c.f[0]; Fy -= c.f[1]; Fz -= c.f[2];
-    }
-    double F[3] = {Fx, Fy, Fz}, T[3] = {Tx, Ty, Tz};
+      S[0] -= c.f[0]; S[1] -= c.f[1]; S[2] -= c.f[2];
+    }, sums);
+    double F[3] = {sums[0], sums[1], sums[2]}, T[3] = {sums[3], sums[4], sums[5]};
     if (half_model) mirror_sphere_resultant(F, T);
     s.fx += F[0]; s.fy += F[1]; s.fz += F[2];
     s.tx += T[0]; s.ty += T[1]; s.tz += T[2];

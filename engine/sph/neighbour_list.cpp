@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+
+#include <omp.h>
 
 namespace erosion::sph {
 
@@ -93,34 +96,52 @@ void NeighbourList::build(const double* x, const double* y, const double* z, std
   bin(x, y, z, n, radius);
   const std::int64_t* dim = dim_;
   auto cell_of = [&](std::size_t i, std::int64_t c[3]) { this->cell_of(x[i], y[i], z[i], c); };
-  start_.resize(n_query + 1);
-  index_.clear();
+  start_.assign(n_query + 1, 0);
   const double r2 = radius * radius;
-  for (std::size_t i = 0; i < n_query; ++i) {
-    start_[i] = index_.size();
-    std::int64_t c[3];
-    cell_of(i, c);
-    for (std::int64_t dz = -1; dz <= 1; ++dz) {
-      const std::int64_t cz = c[2] + dz;
-      if (cz < 0 || cz >= dim[2]) continue;
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const std::int64_t cy = c[1] + dy;
-        if (cy < 0 || cy >= dim[1]) continue;
-        for (std::int64_t dx = -1; dx <= 1; ++dx) {
-          const std::int64_t cx = c[0] + dx;
-          if (cx < 0 || cx >= dim[0]) continue;
-          const std::int64_t cell = (cz * dim[1] + cy) * dim[0] + cx;
-          for (std::int32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-            const std::int32_t j = sorted_[k];
-            if (static_cast<std::size_t>(j) == i) continue;
-            const double ddx = x[j] - x[i], ddy = y[j] - y[i], ddz = z[j] - z[i];
-            if (ddx * ddx + ddy * ddy + ddz * ddz < r2) index_.push_back(j);
+  // Each thread scans a contiguous range of query points into its own
+  // buffer (reused), counting per point; the ranges are then copied in
+  // order, so the list is the serial scan's, whatever the thread count.
+  if (thread_index_.size() < static_cast<std::size_t>(omp_get_max_threads()))
+    thread_index_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num()), nt = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t first = n_query * t / nt, last = n_query * (t + 1) / nt;
+    std::vector<std::int32_t>& out = thread_index_[t];
+    out.clear();
+    for (std::size_t i = first; i < last; ++i) {
+      const std::size_t before = out.size();
+      std::int64_t c[3];
+      cell_of(i, c);
+      for (std::int64_t dz = -1; dz <= 1; ++dz) {
+        const std::int64_t cz = c[2] + dz;
+        if (cz < 0 || cz >= dim[2]) continue;
+        for (std::int64_t dy = -1; dy <= 1; ++dy) {
+          const std::int64_t cy = c[1] + dy;
+          if (cy < 0 || cy >= dim[1]) continue;
+          for (std::int64_t dx = -1; dx <= 1; ++dx) {
+            const std::int64_t cx = c[0] + dx;
+            if (cx < 0 || cx >= dim[0]) continue;
+            const std::int64_t cell = (cz * dim[1] + cy) * dim[0] + cx;
+            for (std::int32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+              const std::int32_t j = sorted_[k];
+              if (static_cast<std::size_t>(j) == i) continue;
+              const double ddx = x[j] - x[i], ddy = y[j] - y[i], ddz = z[j] - z[i];
+              if (ddx * ddx + ddy * ddy + ddz * ddz < r2) out.push_back(j);
+            }
           }
         }
       }
+      start_[i + 1] = out.size() - before;  // the count, summed below
     }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n_query; ++i) start_[i + 1] += start_[i];
+      index_.resize(start_[n_query]);
+    }
+    std::copy(out.begin(), out.end(), index_.begin() + static_cast<std::ptrdiff_t>(start_[first]));
   }
-  start_[n_query] = index_.size();
 }
 
 }  // namespace erosion::sph

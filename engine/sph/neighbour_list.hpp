@@ -3,7 +3,8 @@
 // counting sort on their cell keys (O(N)), then each particle gathers the
 // candidates of the 27 cells around it within support + skin. The list is
 // CSR (start, index) and is rebuilt only when some particle has moved more
-// than skin/2 since the last build. Buffers keep their capacity between
+// than skin/2 since the last build. The scan runs on all threads, each over a
+// contiguous range of points: the list is the same at any thread count. Buffers keep their capacity between
 // builds, so a rebuild allocates nothing once the list has reached its size.
 #include <algorithm>
 #include <cstdint>
@@ -61,6 +62,7 @@ class NeighbourList {
   std::vector<std::int32_t> cell_start_, cursor_, sorted_;
   std::vector<std::size_t> start_;
   std::vector<std::int32_t> index_;
+  std::vector<std::vector<std::int32_t>> thread_index_;  // per thread's range of query points, during a build
 };
 
 }  // namespace erosion::sph

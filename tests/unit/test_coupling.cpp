@@ -1,5 +1,7 @@
 // SPH-FE coupling verification: a pulse crossing the tied interface, and
 // momentum of particles + nodes + sphere.
+#include <omp.h>
+
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
@@ -9,6 +11,7 @@
 #include "fe/fe_body.hpp"
 #include "sweeps/material_json.hpp"
 #include "sph/lattice.hpp"
+#include "contact/sphere_contact.hpp"
 #include "sph_target.hpp"
 
 using namespace erosion;
@@ -203,4 +206,86 @@ TEST_CASE("Particles in a shuffled order are reordered by cell once and give the
   CHECK(shuffled.sphere_x == Approx(lattice.sphere_x).epsilon(1e-12));
   CHECK(shuffled.peak_force == Approx(lattice.peak_force).epsilon(1e-9));
   CHECK(shuffled.mesh_kinetic == Approx(lattice.mesh_kinetic).epsilon(1e-8));
+}
+
+TEST_CASE("A coupled impact gives the same bits on one thread and on two", "[coupling]") {
+  // The sums the dynamics read (pairs, elements, the spheres' resultants, the
+  // neighbour list built on all threads) do not depend on the thread count.
+  // (Here the sphere's contacts fall in one thread's range, so this run does
+  // not catch an order-dependent contact resultant: the next test does.)
+  // SPH zone tied into a mesh, sphere, friction.
+  const MaterialModel m = ti64("ti6al4v.json");
+  const double e = 1e-5;
+  struct Outcome {
+    std::vector<double> x, vz, node_z;
+    double sphere_z, sphere_wy;
+  };
+  auto simulate = [&](int threads) {
+    omp_set_num_threads(threads);
+    fe::FeBody body(m, fe::FeOptions{}, fe::build_graded_block(zone_block(e)));
+    sph::SphOptions so;
+    so.spacing = e;
+    so.resort_by_cell = false;  // lattice order: the surface's particles spread over both threads' ranges
+    testing::SphTarget s(m, so, 0.2);
+    sph::fill_box(s.particles(), m, e, {-6e-5, 6e-5, -6e-5, 6e-5, -6e-5, 0});
+    coupling::Tie tie(body);
+    REQUIRE(tie.tie(s.particles(), 0.75 * e) > 0);
+    s.attach(&body, &tie);
+    s.add_sphere(oblique_sphere());
+    s.initialize();
+    for (int k = 0; k < 400; ++k) REQUIRE(s.step().ok);
+    REQUIRE(s.spheres()[0].touched);
+    const sph::Particles& p = s.particles();
+    Outcome o{std::vector<double>(p.x.begin(), p.x.begin() + p.n_real),
+              std::vector<double>(p.vz.begin(), p.vz.begin() + p.n_real), body.z, s.spheres()[0].z,
+              s.spheres()[0].wy};
+    omp_set_num_threads(1);
+    return o;
+  };
+  const Outcome one = simulate(1), two = simulate(2);
+  CHECK(one.x == two.x);
+  CHECK(one.vz == two.vz);
+  CHECK(one.node_z == two.node_z);
+  CHECK(one.sphere_z == two.sphere_z);
+  CHECK(one.sphere_wy == two.sphere_wy);
+  CHECK(one.sphere_wy != 0.0);  // friction turned the sphere
+}
+
+TEST_CASE("A sphere's contact resultant has the same bits on one thread and on two", "[coupling]") {
+  // 8000 particles, all inside a large sphere's reach, with scattered
+  // velocities: an OpenMP reduction summed them in two halves on two threads
+  // and one run on one, and the sphere's force differed in its last bits
+  // (the crater of a 10 um case moved in its 12th digit between 1 and 2 threads).
+  const MaterialModel m = ti64("ti6al4v.json");
+  const double e = 1e-5;
+  sph::Particles p;
+  sph::fill_box(p, m, e, {-1e-4, 1e-4, -1e-4, 1e-4, -2e-4, 0});
+  REQUIRE(p.n_real == 8000);
+  p.mat.resize(p.n_real, m);
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    p.vx[i] = 3.0 * std::sin(1e5 * p.x[i] + 7e4 * p.z[i]);
+    p.vz[i] = -2.0 * std::cos(9e4 * p.y[i]);
+  }
+  auto resultant = [&](int threads) {
+    omp_set_num_threads(threads);
+    std::vector<RigidSphere> spheres(1);
+    RigidSphere& b = spheres[0];
+    b.radius = 1e-3;
+    b.mass = 1e-5;
+    b.z = b.radius - 3e-4;  // every particle inside its reach
+    b.vz = -50;
+    b.active = true;
+    std::vector<double> fcon(3 * p.n_real);
+    sph::Particles q = p;
+    ContactOptions o;
+    o.friction = 0.2;
+    reset_sphere_forces(spheres);
+    contact_spheres_particles(spheres, q, fcon.data(), e, o, 1e-10, false);
+    omp_set_num_threads(1);
+    return std::vector<double>{b.fx, b.fy, b.fz, b.tx, b.ty, b.tz};
+  };
+  const std::vector<double> one = resultant(1), two = resultant(2);
+  INFO("Fz " << one[2] << " and " << two[2] << ", difference " << one[2] - two[2]);
+  CHECK(one[2] > 0.0);  // the particles push the sphere up
+  CHECK(one == two);
 }
