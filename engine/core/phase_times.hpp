@@ -1,6 +1,7 @@
 #pragma once
-// Wall time spent in each phase of the explicit loop (integrate/explicit_loop.hpp)'s step, summed over the
-// steps (since the start, or since a resume from a checkpoint: not archived).
+// Wall time spent in each phase of the explicit loop's step
+// (integrate/explicit_loop.hpp), summed over the steps since the start or
+// since a resume from a checkpoint (not archived).
 // Where the time of a case goes, and how each part scales with threads.
 #include <array>
 #include <chrono>
@@ -27,8 +28,7 @@ constexpr std::array<const char*, static_cast<std::size_t>(LoopPhase::count)> kL
     "element_forces", "ledger", "stable_dt"};
 
 struct PhaseTimes {
-  std::array<double, static_cast<std::size_t>(LoopPhase::count)> seconds{};
-  double operator[](LoopPhase p) const { return seconds[static_cast<std::size_t>(p)]; }
+  std::array<double, static_cast<std::size_t>(LoopPhase::count)> seconds{};  // in LoopPhase order
 };
 
 // Marks the end of each phase: the time since the last mark goes to it.

@@ -19,10 +19,10 @@
 
 #include "contact/rigid_sphere.hpp"
 #include "contact/sphere_contact.hpp"
+#include "core/phase_times.hpp"
 #include "coupling/tie.hpp"
 #include "fe/fe_body.hpp"
 #include "integrate/energy_ledger.hpp"
-#include "core/phase_times.hpp"
 #include "materials/material_model.hpp"
 #include "sph/sph_body.hpp"
 

@@ -74,15 +74,14 @@ void artificial_stress(const double* s, double k, double* R) {
     if (tensile == 1) return;
     n[0] = 1.0; n[1] = n[2] = 0.0;
   }
-  const double base[6] = {tensile == 1 ? 0.0 : s[0], tensile == 1 ? 0.0 : s[4], tensile == 1 ? 0.0 : s[8],
-                          tensile == 1 ? 0.0 : s[1], tensile == 1 ? 0.0 : s[5], tensile == 1 ? 0.0 : s[2]};
-  const double w = tensile == 1 ? lambda : -lambda;
-  R[0] = -k * (base[0] + w * n[0] * n[0]);
-  R[1] = -k * (base[1] + w * n[1] * n[1]);
-  R[2] = -k * (base[2] + w * n[2] * n[2]);
-  R[3] = -k * (base[3] + w * n[0] * n[1]);
-  R[4] = -k * (base[4] + w * n[1] * n[2]);
-  R[5] = -k * (base[5] + w * n[2] * n[0]);
+  const double w = tensile == 1 ? lambda : -lambda;  // the term added to 0 (one) or to sigma (two)
+  const double keep = tensile == 1 ? 0.0 : 1.0;
+  R[0] = -k * (keep * s[0] + w * n[0] * n[0]);
+  R[1] = -k * (keep * s[4] + w * n[1] * n[1]);
+  R[2] = -k * (keep * s[8] + w * n[2] * n[2]);
+  R[3] = -k * (keep * s[1] + w * n[0] * n[1]);
+  R[4] = -k * (keep * s[5] + w * n[1] * n[2]);
+  R[5] = -k * (keep * s[2] + w * n[2] * n[0]);
 }
 
 }  // namespace erosion::sph

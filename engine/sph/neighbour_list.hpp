@@ -4,8 +4,9 @@
 // candidates of the 27 cells around it within support + skin. The list is
 // CSR (start, index) and is rebuilt only when some particle has moved more
 // than skin/2 since the last build. The scan runs on all threads, each over a
-// contiguous range of points: the list is the same at any thread count. Buffers keep their capacity between
-// builds, so a rebuild allocates nothing once the list has reached its size.
+// contiguous range of points: the list is the same at any thread count.
+// Buffers keep their capacity between builds, so a rebuild allocates nothing
+// once the list has reached its size.
 #include <algorithm>
 #include <cstdint>
 #include <utility>

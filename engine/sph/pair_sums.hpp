@@ -31,6 +31,8 @@ static_assert(kGradStride % 4 == 0 && kForceStride % 4 == 0, "records in whole g
 // rec_i) that are intact and closer than sqrt(support2), compacted into
 // pj[first..] with their r^2 in pw, in the candidates' order, then padded to
 // whole lanes with j = i and r^2 = support2. Returns the end of the padded range.
+// Scalar on every path: AVX-512 gathers and compress-stores of the candidates
+// measured slower here than this loop.
 std::size_t select_pairs(const double* rec, const std::int32_t* nb, std::size_t first_candidate,
                          std::size_t last_candidate, std::int32_t i, double support2, std::int32_t* pj, double* pw,
                          std::size_t first);
@@ -72,8 +74,6 @@ void force_pair_sums(const double* rec, const std::int32_t* pj, const double* pw
                      std::size_t first, std::size_t last, const double* rec_i, const ForceConstants& c,
                      ForceSums& sums);
 
-// The pair selection is scalar on every path: AVX-512 gathers and
-// compress-stores of the candidates measured slower here than the scalar loop.
 // Tests: the widest path the processor has (kWidest), or a narrower one
 // (same bits expected). Returns the path that will run.
 enum class PairPath { kPortable, kAvx2, kAvx512, kWidest };
