@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <omp.h>
+
 #include "fe/hex8_kernel.hpp"
 
 
@@ -106,6 +108,7 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
     for (int j = 0; j < 4; ++j)
       if (mesh_.hanging_master[4 * i + j] >= 0) mass[mesh_.hanging_master[4 * i + j]] += mesh_.hanging_weight[4 * i + j] * mass[a];
   }
+  build_master_lists();
   // Node -> corners (CSR), for a race-free gather of the corner forces.
   node_start_.assign(n + 1, 0);
   for (std::int32_t k : mesh_.conn) ++node_start_[k + 1];
@@ -158,6 +161,7 @@ FeBody::FeBody(const MaterialModel& model, const FeOptions& options, HexMesh mes
     level_dt_[0] = stable_dt_;
   }
   refresh_blocks();
+  if (!subcycled()) refresh_parts();  // (subcycled: with the level lists)
 }
 
 int FeBody::lanes() const {
@@ -450,10 +454,19 @@ void FeBody::erode_failed(int erode_count) {
     }
 }
 
-void FeBody::gather_node_forces(const std::int32_t* list, std::size_t count) {
+void FeBody::gather_node_forces() {
+  const std::size_t n = nodes();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t a = list ? static_cast<std::size_t>(list[i]) : i;
+  for (std::size_t a = 0; a < n; ++a) gather_node_force(a);
+}
+
+void FeBody::gather_level_forces(int due) {
+#pragma omp parallel
+  for (int L = 0; L <= due; ++L) for_own_nodes(static_cast<std::size_t>(L), [&](std::size_t a) { gather_node_force(a); });
+}
+
+void FeBody::gather_node_force(std::size_t a) {
+  {
     double fx = 0, fy = 0, fz = 0;
     for (std::int32_t c = node_start_[a]; c < node_start_[a + 1]; ++c) {
       const double* f = &corner_force_[3 * node_corner_[c]];
@@ -467,6 +480,7 @@ void FeBody::gather_node_forces(const std::int32_t* list, std::size_t count) {
 }
 
 bool FeBody::compute_forces(double dt, double time) {
+  ensure_parts();
   if (subcycled()) return compute_forces_subcycled(dt, time);
   const std::size_t E = elements();
   const int lanes = this->lanes();
@@ -490,7 +504,7 @@ bool FeBody::compute_forces(double dt, double time) {
   for (std::size_t e = 0; e < E; ++e) { hg_sum += hg_power_[e]; q_sum += q_power_[e]; }
   energy_.hourglass += hg_sum * dt;
   energy_.viscous += q_sum * dt;
-  gather_node_forces(nullptr, nodes());
+  gather_node_forces();
   stable_dt_ = std::min(opt_.cfl * best_dt, damper_dt_);
   return true;
 }
@@ -528,6 +542,70 @@ void FeBody::refresh_level_lists() {
     for (int c = 0; c < 8 && !moves; ++c) moves = !held[mesh_.conn[8 * e + c]];
     if (moves) level_elements_[element_level_[e]].push_back(static_cast<std::int32_t>(e));
   }
+  refresh_parts();
+}
+
+std::size_t FeBody::own_first() { return static_cast<std::size_t>(omp_get_thread_num()); }
+std::size_t FeBody::own_stride() { return static_cast<std::size_t>(omp_get_num_threads()); }
+
+void FeBody::refresh_parts() {
+  const std::size_t T = static_cast<std::size_t>(std::max(1, omp_get_max_threads())), n = nodes();
+  part_threads_ = T;
+  const std::size_t levels = subcycled() ? level_nodes_.size() : 1;
+  node_part_.resize(levels * T);
+  element_part_.resize(levels * T);
+  for (auto& l : node_part_) l.clear();  // (cleared, not reallocated: it runs in the time loop)
+  for (auto& l : element_part_) l.clear();
+  node_owner_.resize(n);
+  if (!subcycled()) {  // the single step's loops split all nodes by index
+    for (std::size_t t = 0; t < T; ++t)
+      for (std::size_t a = n * t / T; a < n * (t + 1) / T; ++a) {
+        node_part_[t].push_back(static_cast<std::int32_t>(a));
+        node_owner_[a] = static_cast<std::uint8_t>(t);
+      }
+    refresh_hanging_parts();
+    return;
+  }
+  // Nodes: each level's list in T contiguous runs. Elements: to the part
+  // that owns most of their nodes, so that they read their own nodes.
+  for (std::size_t L = 0; L < levels; ++L) {
+    const std::vector<std::int32_t>& list = level_nodes_[L];
+    const std::size_t count = list.size();
+    for (std::size_t t = 0; t < T; ++t)
+      for (std::size_t i = count * t / T; i < count * (t + 1) / T; ++i) {
+        node_part_[L * T + t].push_back(list[i]);
+        node_owner_[list[i]] = static_cast<std::uint8_t>(t);
+      }
+  }
+  for (std::size_t L = 0; L < levels; ++L)
+    for (std::int32_t e : level_elements_[L]) {
+      std::size_t votes[8] = {}, best = 0;  // (T <= 8 counted; more threads: the first node's part)
+      if (T > 8) {
+        best = node_owner_[mesh_.conn[8 * e]];
+      } else {
+        for (int c = 0; c < 8; ++c) ++votes[node_owner_[mesh_.conn[8 * e + c]]];
+        for (std::size_t t = 1; t < T; ++t)
+          if (votes[t] > votes[best]) best = t;
+      }
+      element_part_[L * T + best].push_back(e);
+    }
+  refresh_hanging_parts();
+}
+
+// Masters and hanging nodes with the parts that own them.
+void FeBody::refresh_hanging_parts() {
+  master_part_.resize(part_threads_);
+  hanging_part_.resize(part_threads_);
+  for (auto& l : master_part_) l.clear();
+  for (auto& l : hanging_part_) l.clear();
+  for (std::size_t m = 0; m < master_nodes_.size(); ++m)
+    master_part_[node_owner_[master_nodes_[m]]].push_back(static_cast<std::int32_t>(m));
+  for (std::size_t i = 0; i < mesh_.hanging.size(); ++i)
+    hanging_part_[node_owner_[mesh_.hanging[i]]].push_back(static_cast<std::int32_t>(i));
+}
+
+void FeBody::ensure_parts() {
+  if (static_cast<std::size_t>(std::max(1, omp_get_max_threads())) != part_threads_) refresh_parts();
 }
 
 void FeBody::assign_levels(double dt_next) {
@@ -586,20 +664,20 @@ void FeBody::assign_levels(double dt_next) {
         level_damper_dt_[node_level_[a]] = std::min(level_damper_dt_[node_level_[a]], mass[a] / damp_c_[3 * a + d]);
 }
 
-double FeBody::update_elements(const std::vector<std::int32_t>& list, double dt, int& erode_count,
-                               ElementFlags& flags) {
+double FeBody::update_level_elements(std::size_t level, double dt, int& erode_count, ElementFlags& flags) {
   const std::size_t lanes = static_cast<std::size_t>(this->lanes());
-  const std::size_t count = list.size(), blocks = (count + lanes - 1) / lanes;
-  const std::int32_t* ids = list.data();
   double best_dt = 1e300;
   int eroding = 0;
-#pragma omp parallel for schedule(static) reduction(min : best_dt) reduction(+ : eroding)
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const std::size_t first = b * lanes, k = std::min(lanes, count - first);
-    update_element_block_any(static_cast<int>(lanes), ids + first, k, dt, best_dt, eroding, flags);
+#pragma omp parallel reduction(min : best_dt) reduction(+ : eroding)
+  for (std::size_t p = own_first(); p < part_threads_; p += own_stride()) {  // this thread's slabs
+    const std::vector<std::int32_t>& list = element_part_[level * part_threads_ + p];
+    const std::size_t count = list.size();
+    for (std::size_t first = 0; first < count; first += lanes)
+      update_element_block_any(static_cast<int>(lanes), list.data() + first, std::min(lanes, count - first), dt,
+                               best_dt, eroding, flags);
   }
   erode_count += eroding;
-  element_updates_ += static_cast<double>(count);
+  element_updates_ += static_cast<double>(level_elements_[level].size());
   return best_dt;
 }
 
@@ -613,7 +691,7 @@ bool FeBody::compute_forces_subcycled(double dt, double time) {
     const std::vector<std::int32_t>& list = level_elements_[L];
     const double step = dt > 0 ? time_ - level_time_[L] : 0.0;  // since the level's last update
     for (std::int32_t e : list) energy_rate_[e] = mat.energy[e];
-    const double best = update_elements(list, step, erode_count, flags);
+    const double best = update_level_elements(static_cast<std::size_t>(L), step, erode_count, flags);
     level_time_[L] = time_;
     level_dt_[L] = opt_.cfl * best;
     double hg = 0, q = 0;
@@ -644,7 +722,7 @@ bool FeBody::compute_forces_subcycled(double dt, double time) {
       if (alive[e]) rate += element_mass[e] * energy_rate_[e];
     pending_ie_ += since * rate;
   }
-  for (int L = 0; L <= due; ++L) gather_node_forces(level_nodes_[L].data(), level_nodes_[L].size());
+  gather_level_forces(due);
   // The loop's step: what every level allows, 2^L of it at level L.
   double limit = 1e300;
   for (std::size_t L = 0; L < level_dt_.size(); ++L)
@@ -653,52 +731,58 @@ bool FeBody::compute_forces_subcycled(double dt, double time) {
   return true;
 }
 
-void FeBody::kick_nodes(const std::int32_t* list, std::size_t count, int level, double dt_next,
-                        double& w_damp, double& w_con, std::size_t& held_hits) {
+void FeBody::kick_level(int level, double dt_next, double& w_damp, double& w_con, std::size_t& held_hits) {
   const double next = std::ldexp(dt_next, level);
-  double wd = 0, wc = 0;
-  std::size_t hits = 0;
-#pragma omp parallel for schedule(static) reduction(+ : wd, wc, hits)
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t a = static_cast<std::size_t>(list[i]);
+  for_own_nodes(static_cast<std::size_t>(level), [&](std::size_t a) {
     const double ka = 0.5 * (time_ - node_kick_time_[a] + next);  // half the last step and half the next
     node_step_prev_[a] = time_ - node_kick_time_[a];
     node_step_next_[a] = next;
     node_kick_time_[a] = time_;
     node_v_prev_[3 * a] = vx[a]; node_v_prev_[3 * a + 1] = vy[a]; node_v_prev_[3 * a + 2] = vz[a];
     if (held[a]) {
-      hits += (fcon_x[a] != 0.0) | (fcon_y[a] != 0.0) | (fcon_z[a] != 0.0);
+      held_hits += (fcon_x[a] != 0.0) | (fcon_y[a] != 0.0) | (fcon_z[a] != 0.0);
       fext_x[a] = fext_y[a] = fext_z[a] = 0;
       fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
-      continue;
+      return;
     }
     if (fcon_x[a] != 0.0 || fcon_y[a] != 0.0 || fcon_z[a] != 0.0) touched_[a] = 1;  // level 0 from the next assignment
-    if (hanging_flag_[a]) continue;
-    kick_node(a, ka, wd, wc);
-  }
-  w_damp += wd;
-  w_con += wc;
-  held_hits += hits;
+    if (hanging_flag_[a]) return;
+    kick_node(a, ka, w_damp, w_con);
+  });
 }
 
-void FeBody::kick_subcycled(double dt_next) {
-  const int due = due_level(kicks_);
-  if (due == opt_.subcycle_levels) assign_levels(dt_next);  // all levels in step: new levels
-  move_hanging_forces(due);  // (the hanging nodes due now; their masters are due with them)
-  // Nodes between their steps: a force here would be lost (the guard).
+// Nodes between their steps (levels above `due`): a force here would be
+// lost, so it is counted and cleared (the guard). By the parts, no barrier.
+void FeBody::guard_idle_nodes(int due, std::size_t& hits) {
   for (std::size_t L = static_cast<std::size_t>(due) + 1; L < level_nodes_.size(); ++L)
-    for (std::int32_t a : level_nodes_[L])
+    for_own_nodes(L, [&](std::size_t a) {
       if (fcon_x[a] != 0.0 || fcon_y[a] != 0.0 || fcon_z[a] != 0.0 || fext_x[a] != 0.0 || fext_y[a] != 0.0 ||
           fext_z[a] != 0.0) {
-        ++subcycle_hits_;
+        ++hits;
         fext_x[a] = fext_y[a] = fext_z[a] = 0;
         fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
       }
+    });
+}
+
+// One parallel region for the whole kick (the hanging nodes' forces, the
+// guard, the levels due, the hanging nodes' velocities): few fork-joins,
+// and the threads stay awake between its parts.
+void FeBody::kick_subcycled(double dt_next) {
+  const int due = due_level(kicks_);
+  if (due == opt_.subcycle_levels) assign_levels(dt_next);  // all levels in step: new levels
   double w_damp = 0, w_con = 0;
-  std::size_t held_hits = 0;
-  for (int L = 0; L <= due; ++L)
-    kick_nodes(level_nodes_[L].data(), level_nodes_[L].size(), L, dt_next, w_damp, w_con, held_hits);
-  follow_masters(due);
+  std::size_t held_hits = 0, hits = 0;
+#pragma omp parallel reduction(+ : w_damp, w_con, held_hits, hits)
+  {
+    move_hanging_forces(due);  // (the hanging nodes due now; their masters are due with them)
+    guard_idle_nodes(due, hits);
+    for (int L = 0; L <= due; ++L)
+      kick_level(L, dt_next, w_damp, w_con, held_hits);
+#pragma omp barrier
+    follow_masters(due);
+  }
+  subcycle_hits_ += hits;
   energy_.boundary -= w_damp;
   energy_.contact_work += w_con;
   held_contacts_ += held_hits;
@@ -711,9 +795,10 @@ double FeBody::settle(double rate, double dt) {
   // (kinetic_energy_at) is scaled alike: it loses (1 - f^2) of its energy.
   double removed = 0;
   const double t = time_ + 0.5 * dt;  // where the ledger reads after the coming drift
+#pragma omp parallel reduction(+ : removed)
   for (int L = 0; L <= last_due_; ++L) {
     const double f = std::exp(-rate * std::ldexp(dt, L));
-    for (std::int32_t a : level_nodes_[L]) {
+    for_own_nodes(static_cast<std::size_t>(L), [&](std::size_t a) {
       if (!hanging_flag_[a]) {
         const double w = velocity_weight(a, t);
         double u2 = 0;
@@ -726,7 +811,7 @@ double FeBody::settle(double rate, double dt) {
       }
       vx[a] *= f; vy[a] *= f; vz[a] *= f;
       for (int d = 0; d < 3; ++d) node_v_prev_[3 * a + d] *= f;
-    }
+    });
   }
   return removed;
 }
@@ -740,45 +825,84 @@ void FeBody::add_node_mass(std::size_t a, double m) {
         if (mesh_.hanging_master[4 * i + j] >= 0) mass[mesh_.hanging_master[4 * i + j]] += mesh_.hanging_weight[4 * i + j] * m;
 }
 
-// Hanging nodes' forces to their masters, each kind to its kind (so that
-// the contact work is booked where it is done); serial: masters are shared.
-// A held hanging node stays put as every held node does (a clamp at the
-// active region's cut, even where its masters move). Subcycled: only the
-// hanging nodes of levels 0..due.
-void FeBody::move_hanging_forces(int due) {
-  for (std::size_t i = 0; i < mesh_.hanging.size(); ++i) {
-    const std::int32_t a = mesh_.hanging[i];
-    if (held[a] || (subcycled() && node_level_[a] > due)) continue;
-    for (int j = 0; j < 4; ++j) {
-      const std::int32_t b = mesh_.hanging_master[4 * i + j];
-      if (b < 0) continue;
-      const double w = mesh_.hanging_weight[4 * i + j];
-      fint_x_[b] += w * fint_x_[a]; fint_y_[b] += w * fint_y_[a]; fint_z_[b] += w * fint_z_[a];
-      fext_x[b] += w * fext_x[a]; fext_y[b] += w * fext_y[a]; fext_z[b] += w * fext_z[a];
-      fcon_x[b] += w * fcon_x[a]; fcon_y[b] += w * fcon_y[a]; fcon_z[b] += w * fcon_z[a];
-      for (int d = 0; d < 3; ++d) fdamp_[3 * b + d] += w * fdamp_[3 * a + d];
-    }
-    fint_x_[a] = fint_y_[a] = fint_z_[a] = 0;
-    fext_x[a] = fext_y[a] = fext_z[a] = 0;
-    fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
-    fdamp_[3 * a] = fdamp_[3 * a + 1] = fdamp_[3 * a + 2] = 0;
+// Master -> (hanging node, slot) in ascending hanging order (CSR), so that
+// the hanging nodes' forces are gathered per master, race-free, and added in
+// the order of a serial scatter over the hanging nodes (the same bits on any
+// thread count). A master is never itself hanging (a coarse-grid node of a
+// finer box's face lies inside the next box; checked).
+void FeBody::build_master_lists() {
+  const std::size_t n = nodes(), H = mesh_.hanging.size();
+  std::vector<std::int32_t> count(n + 1, 0);
+  for (std::size_t k = 0; k < 4 * H; ++k) {
+    const std::int32_t b = mesh_.hanging_master[k];
+    if (b < 0) continue;
+    if (hanging_flag_[b]) throw std::logic_error("FeBody: a hanging node's master hangs too (node " + std::to_string(b) + ")");
+    ++count[b + 1];
   }
+  master_nodes_.clear();
+  master_start_.assign(1, 0);
+  for (std::size_t b = 0; b < n; ++b)
+    if (count[b + 1] > 0) {
+      master_nodes_.push_back(static_cast<std::int32_t>(b));
+      master_start_.push_back(master_start_.back() + count[b + 1]);
+    }
+  std::vector<std::int32_t> fill(n, -1);
+  for (std::size_t m = 0; m < master_nodes_.size(); ++m) fill[master_nodes_[m]] = master_start_[m];
+  master_slot_.assign(master_start_.back(), 0);
+  for (std::size_t k = 0; k < 4 * H; ++k)  // ascending k: ascending hanging index per master
+    if (mesh_.hanging_master[k] >= 0) master_slot_[fill[mesh_.hanging_master[k]]++] = static_cast<std::int32_t>(k);
 }
 
-// A hanging node's velocity: its masters' interpolated (a linear field stays linear across the seam).
-void FeBody::follow_masters(int due) {
-  for (std::size_t i = 0; i < mesh_.hanging.size(); ++i) {
-    const std::int32_t a = mesh_.hanging[i];
-    if (held[a] || (subcycled() && node_level_[a] > due)) continue;
-    double v[3] = {0, 0, 0};
-    for (int j = 0; j < 4; ++j) {
-      const std::int32_t b = mesh_.hanging_master[4 * i + j];
-      if (b < 0) continue;
-      const double w = mesh_.hanging_weight[4 * i + j];
-      v[0] += w * vx[b]; v[1] += w * vy[b]; v[2] += w * vz[b];
+// Hanging nodes' forces to their masters, each kind to its kind (so that
+// the contact work is booked where it is done), then cleared. A held
+// hanging node stays put as every held node does (a clamp at the active
+// region's cut, even where its masters move). Subcycled: only the hanging
+// nodes of levels 0..due. By the parts: called inside the kick's parallel
+// region (its barriers too).
+void FeBody::move_hanging_forces(int due) {
+  auto moves = [&](std::int32_t a) { return !held[a] && !(subcycled() && node_level_[a] > due); };
+  for (std::size_t p = own_first(); p < part_threads_; p += own_stride())
+    for (std::int32_t m : master_part_[p]) {
+      const std::int32_t b = master_nodes_[m];
+      for (std::int32_t s = master_start_[m]; s < master_start_[m + 1]; ++s) {
+        const std::int32_t k = master_slot_[s], a = mesh_.hanging[k / 4];
+        if (!moves(a)) continue;
+        const double w = mesh_.hanging_weight[k];
+        fint_x_[b] += w * fint_x_[a]; fint_y_[b] += w * fint_y_[a]; fint_z_[b] += w * fint_z_[a];
+        fext_x[b] += w * fext_x[a]; fext_y[b] += w * fext_y[a]; fext_z[b] += w * fext_z[a];
+        fcon_x[b] += w * fcon_x[a]; fcon_y[b] += w * fcon_y[a]; fcon_z[b] += w * fcon_z[a];
+        for (int d = 0; d < 3; ++d) fdamp_[3 * b + d] += w * fdamp_[3 * a + d];
+      }
     }
-    vx[a] = v[0]; vy[a] = v[1]; vz[a] = v[2];
-  }
+#pragma omp barrier
+  for (std::size_t p = own_first(); p < part_threads_; p += own_stride())
+    for (std::int32_t i : hanging_part_[p]) {
+      const std::int32_t a = mesh_.hanging[i];
+      if (!moves(a)) continue;
+      fint_x_[a] = fint_y_[a] = fint_z_[a] = 0;
+      fext_x[a] = fext_y[a] = fext_z[a] = 0;
+      fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
+      fdamp_[3 * a] = fdamp_[3 * a + 1] = fdamp_[3 * a + 2] = 0;
+    }
+#pragma omp barrier
+}
+
+// A hanging node's velocity: its masters' interpolated (a linear field stays
+// linear across the seam). By the parts, as move_hanging_forces.
+void FeBody::follow_masters(int due) {
+  for (std::size_t p = own_first(); p < part_threads_; p += own_stride())
+    for (std::int32_t i : hanging_part_[p]) {
+      const std::int32_t a = mesh_.hanging[i];
+      if (held[a] || (subcycled() && node_level_[a] > due)) continue;
+      double v[3] = {0, 0, 0};
+      for (int j = 0; j < 4; ++j) {
+        const std::int32_t b = mesh_.hanging_master[4 * i + j];
+        if (b < 0) continue;
+        const double w = mesh_.hanging_weight[4 * i + j];
+        v[0] += w * vx[b]; v[1] += w * vy[b]; v[2] += w * vz[b];
+      }
+      vx[a] = v[0]; vy[a] = v[1]; vz[a] = v[2];
+    }
 }
 
 void FeBody::kick_node(std::size_t a, double k, double& w_damp, double& w_con) {
@@ -800,35 +924,45 @@ void FeBody::kick_node(std::size_t a, double k, double& w_damp, double& w_con) {
 }
 
 void FeBody::kick(double k, double dt_next) {
+  ensure_parts();
   if (subcycled()) return kick_subcycled(dt_next);  // (k = half the last step and half dt_next at level 0)
   const std::size_t n = nodes();
   double w_damp = 0, w_con = 0;
   std::size_t held_hits = 0;
-  move_hanging_forces(0);
-#pragma omp parallel for schedule(static) reduction(+ : w_damp, w_con, held_hits)
-  for (std::size_t a = 0; a < n; ++a) {
-    if (held[a]) {  // at rest; a contact force here would do work nobody books
-      held_hits += (fcon_x[a] != 0.0) | (fcon_y[a] != 0.0) | (fcon_z[a] != 0.0);
-      fext_x[a] = fext_y[a] = fext_z[a] = 0;
-      fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
-      continue;
+#pragma omp parallel reduction(+ : w_damp, w_con, held_hits)
+  {
+    move_hanging_forces(0);
+#pragma omp for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+      if (held[a]) {  // at rest; a contact force here would do work nobody books
+        held_hits += (fcon_x[a] != 0.0) | (fcon_y[a] != 0.0) | (fcon_z[a] != 0.0);
+        fext_x[a] = fext_y[a] = fext_z[a] = 0;
+        fcon_x[a] = fcon_y[a] = fcon_z[a] = 0;
+        continue;
+      }
+      if (hanging_flag_[a]) continue;  // moves with its masters, below
+      kick_node(a, k, w_damp, w_con);
     }
-    if (hanging_flag_[a]) continue;  // moves with its masters, below
-    kick_node(a, k, w_damp, w_con);
+    follow_masters(0);
   }
-  follow_masters(0);
   energy_.boundary -= w_damp;
   energy_.contact_work += w_con;
   held_contacts_ += held_hits;
 }
 
 void FeBody::drift(double dt) {
-  const std::size_t n = nodes();
-#pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
+  auto move = [&](std::size_t a) {
     x[a] += dt * vx[a];
     y[a] += dt * vy[a];
     z[a] += dt * vz[a];
+  };
+  if (subcycled()) {  // (by the parts: see for_own_nodes)
+#pragma omp parallel
+    for (std::size_t L = 0; L < level_nodes_.size(); ++L) for_own_nodes(L, move);
+  } else {
+    const std::size_t n = nodes();
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) move(a);
   }
   time_ += dt;
   last_drift_ = dt;
@@ -855,17 +989,17 @@ double FeBody::velocity_weight(std::size_t a, double t) const {
 }
 
 double FeBody::kinetic_energy_at(double t) const {
-  const std::size_t n = nodes();
   double k = 0;
-#pragma omp parallel for schedule(static) reduction(+ : k)
-  for (std::size_t a = 0; a < n; ++a) {
-    if (hanging_flag_[a]) continue;
-    const double w = velocity_weight(a, t);
-    const double ux = node_v_prev_[3 * a] + w * (vx[a] - node_v_prev_[3 * a]);
-    const double uy = node_v_prev_[3 * a + 1] + w * (vy[a] - node_v_prev_[3 * a + 1]);
-    const double uz = node_v_prev_[3 * a + 2] + w * (vz[a] - node_v_prev_[3 * a + 2]);
-    k += 0.5 * mass[a] * (ux * ux + uy * uy + uz * uz);
-  }
+#pragma omp parallel reduction(+ : k)
+  for (std::size_t L = 0; L < level_nodes_.size(); ++L)
+    for_own_nodes(L, [&](std::size_t a) {
+      if (hanging_flag_[a]) return;
+      const double w = velocity_weight(a, t);
+      const double ux = node_v_prev_[3 * a] + w * (vx[a] - node_v_prev_[3 * a]);
+      const double uy = node_v_prev_[3 * a + 1] + w * (vy[a] - node_v_prev_[3 * a + 1]);
+      const double uz = node_v_prev_[3 * a + 2] + w * (vz[a] - node_v_prev_[3 * a + 2]);
+      k += 0.5 * mass[a] * (ux * ux + uy * uy + uz * uz);
+    });
   return k;
 }
 

@@ -81,6 +81,24 @@ class FeBody {
   void add_node_mass(std::size_t a, double m);
   bool is_hanging(std::size_t a) const { return hanging_flag_[a] != 0; }
 
+  // The threads' share of the mesh (the parts), one per OpenMP thread:
+  // subcycled, each level's nodes in equal runs of its list (index order),
+  // and each moving element with the part that owns most of its nodes; the
+  // single step: the nodes in equal index ranges, as its loops over all
+  // nodes split them. Every loop over nodes or elements that runs each step
+  // uses the parts (kick, drift, forces, the ledger, the spheres' contact),
+  // so that a node's data stays in the cache of one core: where one loop
+  // split the nodes by level and the next by index, that loop fetched them
+  // from the other core, and the kick and the drift ran slower on two
+  // threads than on one. Call inside a parallel region: the calling
+  // thread's parts at level L (all parts, on any team size).
+  template <class F>
+  void for_own_nodes(std::size_t level, F&& f) const {
+    for (std::size_t p = own_first(); p < part_threads_; p += own_stride())
+      for (std::int32_t a : node_part_[level * part_threads_ + p]) f(static_cast<std::size_t>(a));
+  }
+  std::size_t node_part_levels() const { return part_threads_ ? node_part_.size() / part_threads_ : 0; }
+
   // Element forces at the current positions and half-step velocities (also
   // updates the material), then dampers. Returns false on distortion, with why().
   bool compute_forces(double dt, double time);
@@ -143,6 +161,7 @@ class FeBody {
   std::vector<std::int32_t> node_start_, node_corner_;  // node -> (element * 8 + corner)
   std::vector<double> hg_power_, q_power_;      // per element, this step
   std::vector<std::uint8_t> hanging_flag_;       // per node: 1 when it hangs (mesh_.hanging)
+  std::vector<std::int32_t> master_nodes_, master_start_, master_slot_;  // master -> its slots 4i+j of mesh_.hanging_*
   std::vector<double> hg_force_;                // 12 per element, Q_{m,i} (mode m, axis i) [N]: stiffness form; subcycled: the last force
   std::vector<double> length0_;                 // per element: initial critical length V / A_max
   std::vector<double> edge_;                    // per element: V^(1/3) of the last step (start of its root iteration)
@@ -161,17 +180,22 @@ class FeBody {
   void update_element_block_any(int lanes, const std::int32_t* ids, std::size_t count, double dt, double& best_dt,
                                 int& erode_count, ElementFlags& flags);
   // Runs the element blocks of `list` (element ids) at step dt; returns the smallest element step (no cfl).
-  double update_elements(const std::vector<std::int32_t>& list, double dt, int& erode_count, ElementFlags& flags);
+  double update_level_elements(std::size_t level, double dt, int& erode_count, ElementFlags& flags);
   bool distortion(const ElementFlags& flags, double time);  // why_ from the flags; true if any
   void erode_failed(int erode_count);
-  void gather_node_forces(const std::int32_t* list, std::size_t count);  // internal + damper forces
+  void gather_node_force(std::size_t a);  // internal + damper forces of node a
+  void gather_node_forces();              // all nodes (the single step)
+  void gather_level_forces(int due);      // the nodes of levels 0..due, by the parts
   bool compute_forces_subcycled(double dt, double time);
-  void kick_nodes(const std::int32_t* list, std::size_t count, int level, double dt_next, double& w_damp,
-                  double& w_con, std::size_t& held_hits);
+  // The nodes of one level, by the parts: each thread adds to its own
+  // w_damp, w_con and held_hits (the kick region's private copies).
+  void kick_level(int level, double dt_next, double& w_damp, double& w_con, std::size_t& held_hits);
   void kick_subcycled(double dt_next);
+  void guard_idle_nodes(int due, std::size_t& hits);  // forces on nodes between their steps: counted, cleared
   void kick_node(std::size_t a, double k, double& w_damp, double& w_con);  // v += k F / m, the work booked
   void move_hanging_forces(int due);  // hanging nodes' forces to their masters
   void follow_masters(int due);       // hanging nodes' velocities from their masters'
+  void build_master_lists();         // master_nodes_, master_start_, master_slot_ from mesh_.hanging
   void assign_levels(double dt_next);
   void refresh_level_lists();
   int due_level(long step) const;  // the levels 0..this are due at a step boundary
@@ -188,6 +212,16 @@ class FeBody {
   std::vector<std::int32_t> blocks_;            // element blocks the loop updates (all, without a region)
   std::size_t held_contacts_ = 0;
   std::vector<std::int32_t> all_elements_;      // 0..E-1 (the blocks of the single-step loop)
+  // The parts (for_own_nodes): [level * part_threads_ + part].
+  std::vector<std::vector<std::int32_t>> node_part_, element_part_;
+  std::size_t part_threads_ = 0;
+  std::vector<std::uint8_t> node_owner_;        // per node, its part
+  std::vector<std::vector<std::int32_t>> master_part_, hanging_part_;  // per part: master_nodes_ and mesh_.hanging indices
+  void refresh_hanging_parts();
+  static std::size_t own_first();               // omp_get_thread_num()
+  static std::size_t own_stride();              // omp_get_num_threads()
+  void refresh_parts();                         // the parts from the level lists, for omp_get_max_threads()
+  void ensure_parts();                          // refresh_parts if the thread count changed
   // Subcycling state.
   std::vector<std::uint8_t> node_level_, element_level_, pinned_, touched_;
   std::vector<std::uint8_t> stable_level_;      // scratch of assign_levels: per element, its own stable level

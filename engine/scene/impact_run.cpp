@@ -407,6 +407,12 @@ void ImpactRun::measure_end() {
                   100.0 * moving_fraction_sum_ / regions_, regions_);
     r_.diagnostics += buf;
   }
+  if (model_.particles && loop.steps() > 0) {  // (the list's cost: a build every few steps while particles fly)
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "SPH neighbour list built %zu times in %ld steps; ", model_.particles->list_builds(),
+                  static_cast<long>(loop.steps()));
+    r_.diagnostics += buf;
+  }
   if (model_.mesh && model_.mesh->subcycled() && loop.steps() > 0) {
     const fe::FeBody& mesh = *model_.mesh;
     std::string levels;

@@ -9,14 +9,15 @@
 namespace erosion::sph {
 
 void NeighbourList::bin(const double* x, const double* y, const double* z, std::size_t n, double radius) {
-  lo_[0] = hi_[0] = x[0];
-  lo_[1] = hi_[1] = y[0];
-  lo_[2] = hi_[2] = z[0];
+  double lx = x[0], ly = y[0], lz = z[0], hx = x[0], hy = y[0], hz = z[0];  // (min and max are exact on any thread count)
+#pragma omp parallel for schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
   for (std::size_t i = 1; i < n; ++i) {
-    lo_[0] = std::min(lo_[0], x[i]); hi_[0] = std::max(hi_[0], x[i]);
-    lo_[1] = std::min(lo_[1], y[i]); hi_[1] = std::max(hi_[1], y[i]);
-    lo_[2] = std::min(lo_[2], z[i]); hi_[2] = std::max(hi_[2], z[i]);
+    lx = std::min(lx, x[i]); hx = std::max(hx, x[i]);
+    ly = std::min(ly, y[i]); hy = std::max(hy, y[i]);
+    lz = std::min(lz, z[i]); hz = std::max(hz, z[i]);
   }
+  lo_[0] = lx; lo_[1] = ly; lo_[2] = lz;
+  hi_[0] = hx; hi_[1] = hy; hi_[2] = hz;
   if (limited_)
     for (int d = 0; d < 3; ++d) {
       lo_[d] = std::max(lo_[d], limit_lo_[d]);
@@ -33,6 +34,7 @@ void NeighbourList::bin(const double* x, const double* y, const double* z, std::
   const std::int64_t cells = dim_[0] * dim_[1] * dim_[2];
 
   key_.resize(n);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     std::int64_t c[3];
     cell_of(x[i], y[i], z[i], c);
@@ -107,7 +109,11 @@ void NeighbourList::build(const double* x, const double* y, const double* z, std
   {
     const std::size_t t = static_cast<std::size_t>(omp_get_thread_num()), nt = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t first = n_query * t / nt, last = n_query * (t + 1) / nt;
-    std::vector<std::int32_t>& out = thread_index_[t];
+    // The thread's buffer is moved to its own stack for the scan: the
+    // vectors' pointers sit side by side in thread_index_, and pushing to
+    // them there made the threads fight over one cache line.
+    std::vector<std::int32_t> out;
+    out.swap(thread_index_[t]);
     out.clear();
     for (std::size_t i = first; i < last; ++i) {
       const std::size_t before = out.size();
@@ -141,6 +147,7 @@ void NeighbourList::build(const double* x, const double* y, const double* z, std
       index_.resize(start_[n_query]);
     }
     std::copy(out.begin(), out.end(), index_.begin() + static_cast<std::ptrdiff_t>(start_[first]));
+    out.swap(thread_index_[t]);  // (its capacity kept for the next build)
   }
 }
 

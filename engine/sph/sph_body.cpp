@@ -164,6 +164,7 @@ void SphBody::rebuild_neighbours() {
 bool SphBody::update_neighbours() {
   const std::size_t n = p_.n_real;
   double moved = 0;
+#pragma omp parallel for schedule(static) reduction(max : moved)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.mat.failed[i]) continue;  // no pairs: an eroded particle's flight needs no new list
     const double dx = p_.x[i] - xb_[i], dy = p_.y[i] - yb_[i], dz = p_.z[i] - zb_[i];
@@ -212,6 +213,7 @@ void SphBody::build_list() {
   if (C_.size() < 9 * p_.size()) C_.resize(9 * p_.size(), 0.0);
   refresh_ghosts();
   list_.build(p_.x.data(), p_.y.data(), p_.z.data(), p_.size(), n, cutoff);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     xb_[i] = p_.x[i];
     yb_[i] = p_.y[i];
@@ -222,7 +224,9 @@ void SphBody::build_list() {
 }
 
 void SphBody::refresh_ghosts() {
-  for (std::size_t g = p_.n_real; g < p_.size(); ++g) {
+  const std::size_t first = p_.n_real, last = p_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t g = first; g < last; ++g) {
     const std::size_t s = p_.ghost_source[g];
     p_.x[g] = p_.x[s];
     p_.y[g] = -p_.y[s];

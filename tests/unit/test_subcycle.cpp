@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <omp.h>
+
 #include "api/material_data.hpp"
 #include "core/state_archive.hpp"
 #include "fe/fe_body.hpp"
@@ -212,4 +214,37 @@ TEST_CASE("Subcycling: a body restored from its archive continues with the same 
   CHECK(resumed.vx == whole.vx);
   CHECK(resumed.energy().hourglass == whole.energy().hourglass);
   CHECK(resumed.element_updates() == whole.element_updates());
+}
+
+TEST_CASE("Subcycling: the nested block gives the same bits on one thread and on two", "[fe][subcycle]") {
+  // The kick runs as one parallel region: the hanging nodes' forces gathered
+  // per master in the serial scatter's order, the guard, the levels due, the
+  // hanging nodes' velocities. The dynamics must not see the thread count.
+  const MaterialModel model =
+      MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json"));
+  FeOptions o;
+  o.subcycle_levels = 4;
+  o.hourglass_form = HourglassForm::stiffness;
+  o.hourglass = 0.05;
+  const HexMesh mesh = build_nested_block(free_block_spec());
+  REQUIRE(mesh.hanging.size() > 100);
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    FeBody f(model, o, mesh);
+    for (std::size_t a = 0; a < f.nodes(); ++a) {
+      f.vx[a] = 200 * std::sin(M_PI * f.z[a] / 250e-6);
+      f.vz[a] = -120 * std::sin(M_PI * f.x[a] / 300e-6) * (1 + f.y[a] / 300e-6);
+    }
+    Stepper s(f);
+    for (int i = 0; i < 150; ++i) s.step();
+    omp_set_num_threads(1);
+    CHECK(f.elements_per_level()[1] > 0);
+    return std::vector<std::vector<double>>{f.x, f.vx, f.vy, f.vz, {f.energy().hourglass}};
+  };
+  const auto one = run(1), two = run(2);
+  CHECK(one[0] == two[0]);
+  CHECK(one[1] == two[1]);
+  CHECK(one[2] == two[2]);
+  CHECK(one[3] == two[3]);
+  CHECK(one[4] == two[4]);
 }
