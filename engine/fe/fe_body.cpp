@@ -466,17 +466,15 @@ void FeBody::gather_level_forces(int due) {
 }
 
 void FeBody::gather_node_force(std::size_t a) {
-  {
-    double fx = 0, fy = 0, fz = 0;
-    for (std::int32_t c = node_start_[a]; c < node_start_[a + 1]; ++c) {
-      const double* f = &corner_force_[3 * node_corner_[c]];
-      fx += f[0]; fy += f[1]; fz += f[2];
-    }
-    fint_x_[a] = fx; fint_y_[a] = fy; fint_z_[a] = fz;
-    fdamp_[3 * a] = -damp_c_[3 * a] * vx[a];
-    fdamp_[3 * a + 1] = -damp_c_[3 * a + 1] * vy[a];
-    fdamp_[3 * a + 2] = -damp_c_[3 * a + 2] * vz[a];
+  double fx = 0, fy = 0, fz = 0;
+  for (std::int32_t c = node_start_[a]; c < node_start_[a + 1]; ++c) {
+    const double* f = &corner_force_[3 * node_corner_[c]];
+    fx += f[0]; fy += f[1]; fz += f[2];
   }
+  fint_x_[a] = fx; fint_y_[a] = fy; fint_z_[a] = fz;
+  fdamp_[3 * a] = -damp_c_[3 * a] * vx[a];
+  fdamp_[3 * a + 1] = -damp_c_[3 * a + 1] * vy[a];
+  fdamp_[3 * a + 2] = -damp_c_[3 * a + 2] * vz[a];
 }
 
 bool FeBody::compute_forces(double dt, double time) {
@@ -669,7 +667,7 @@ double FeBody::update_level_elements(std::size_t level, double dt, int& erode_co
   double best_dt = 1e300;
   int eroding = 0;
 #pragma omp parallel reduction(min : best_dt) reduction(+ : eroding)
-  for (std::size_t p = own_first(); p < part_threads_; p += own_stride()) {  // this thread's slabs
+  for (std::size_t p = own_first(); p < part_threads_; p += own_stride()) {  // this thread's parts
     const std::vector<std::int32_t>& list = element_part_[level * part_threads_ + p];
     const std::size_t count = list.size();
     for (std::size_t first = 0; first < count; first += lanes)

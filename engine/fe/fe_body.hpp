@@ -179,7 +179,7 @@ class FeBody {
                                    int& erode_count, ElementFlags& flags);
   void update_element_block_any(int lanes, const std::int32_t* ids, std::size_t count, double dt, double& best_dt,
                                 int& erode_count, ElementFlags& flags);
-  // Runs the element blocks of `list` (element ids) at step dt; returns the smallest element step (no cfl).
+  // Runs the element blocks of one level's parts at step dt; returns the smallest element step (no cfl).
   double update_level_elements(std::size_t level, double dt, int& erode_count, ElementFlags& flags);
   bool distortion(const ElementFlags& flags, double time);  // why_ from the flags; true if any
   void erode_failed(int erode_count);

@@ -63,6 +63,18 @@ void shear_and_compress(FeBody& b) {  // a smooth field, the same at every node
   }
 }
 
+MaterialModel ti64_model() {
+  return MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json"));
+}
+
+FeOptions plastic_shear_options() {  // the bit-for-bit tests' plastic shear: 4 levels, the stiffness form
+  FeOptions o;
+  o.subcycle_levels = 4;
+  o.hourglass_form = HourglassForm::stiffness;
+  o.hourglass = 0.05;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("Subcycling: a free nested block keeps its energy within 0.5 % and steps its coarse shells less often",
@@ -177,12 +189,8 @@ TEST_CASE("Subcycling: a body restored from its archive continues with the same 
   // The levels, the per-node kick times and the levels' clocks are state: a
   // checkpoint taken between two full cycles (step 203 of cycles of 16) must
   // give the uninterrupted run, in a plastic shear of the nested block.
-  const MaterialModel model =
-      MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json"));
-  FeOptions o;
-  o.subcycle_levels = 4;
-  o.hourglass_form = HourglassForm::stiffness;
-  o.hourglass = 0.05;
+  const MaterialModel model = ti64_model();
+  const FeOptions o = plastic_shear_options();
   const HexMesh mesh = build_nested_block(free_block_spec());
   auto start = [&] {
     FeBody f(model, o, mesh);
@@ -220,12 +228,8 @@ TEST_CASE("Subcycling: the nested block gives the same bits on one thread and on
   // The kick runs as one parallel region: the hanging nodes' forces gathered
   // per master in the serial scatter's order, the guard, the levels due, the
   // hanging nodes' velocities. The dynamics must not see the thread count.
-  const MaterialModel model =
-      MaterialModel::from(load_material_file(std::string(EROSION_SOURCE_DIR) + "/cases/materials/ti6al4v.json"));
-  FeOptions o;
-  o.subcycle_levels = 4;
-  o.hourglass_form = HourglassForm::stiffness;
-  o.hourglass = 0.05;
+  const MaterialModel model = ti64_model();
+  const FeOptions o = plastic_shear_options();
   const HexMesh mesh = build_nested_block(free_block_spec());
   REQUIRE(mesh.hanging.size() > 100);
   auto run = [&](int threads) {
