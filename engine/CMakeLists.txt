@@ -33,8 +33,10 @@ add_library(erosion_engine
 )
 # The AVX2 element block and SPH pair sums pass 32-byte vectors between helpers of internal
 # linkage only, so GCC's note that their ABI differs without AVX is moot. No fused
-# multiply-add contraction: the AVX-512 paths must give the portable path's bits.
-set_source_files_properties(fe/fe_body.cpp sph/pair_sums.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
+# multiply-add contraction: the AVX-512 paths must give the portable path's bits. The pair
+# sums' square roots need no errno (their arguments are squared distances).
+set_source_files_properties(fe/fe_body.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
+set_source_files_properties(sph/pair_sums.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off;-fno-math-errno")
 target_include_directories(erosion_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(erosion_engine
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX

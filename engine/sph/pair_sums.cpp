@@ -27,9 +27,14 @@ inline V4 load4(const double* a) {
   return v;
 }
 inline V8 splat(double a) { return V8{a, a, a, a, a, a, a, a}; }
+// IEEE square roots are correctly rounded, lane by lane or in a vector, so
+// every path has the same bits. The file is compiled without errno for the
+// square root (-fno-math-errno): this loop becomes vector square roots (the
+// arguments are squared distances); with errno it was eight scalar ones, each
+// behind a test.
 inline V8 sqrt8(V8 a) {
   V8 r;
-  for (int l = 0; l < 8; ++l) r[l] = std::sqrt(a[l]);  // correctly rounded on every path
+  for (int l = 0; l < 8; ++l) r[l] = __builtin_sqrt(a[l]);
   return r;
 }
 inline V8 min8(V8 a, V8 b) { return b < a ? b : a; }  // as std::min(a, b)
