@@ -53,6 +53,8 @@ json canonical_case(const SweepSpec& s, long long angle_milli, long long velocit
     if (q.friction_coefficient > 0)  // only when set, so that frictionless cases keep their ids
       model["params"]["friction_coefficient"] = q.friction_coefficient;
     if (q.launch_gap_m > 0) model["params"]["launch_gap_m"] = q.launch_gap_m;  // likewise
+    if (q.contact_stiffness != SphParams{}.contact_stiffness)  // likewise
+      model["params"]["contact_stiffness"] = q.contact_stiffness;
     if (q.damage_radius_m > 0) model["params"]["damage_radius_m"] = q.damage_radius_m;  // likewise
     if (q.active_region_margin_radii >= 0)  // likewise
       model["params"]["active_region_margin_radii"] = q.active_region_margin_radii;

@@ -102,6 +102,7 @@ void map_discrete(const json& p, ModelSpec& m) {
   q.softening = p.value("softening", std::string("linear")) == "exponential" ? Softening::exponential : Softening::linear;
   q.fracture_energy_scale = p.value("fracture_energy_scale", q.fracture_energy_scale);
   q.friction_coefficient = p.value("friction_coefficient", q.friction_coefficient);
+  q.contact_stiffness = p.value("contact_stiffness", q.contact_stiffness);
   q.damage_radius_m = p.value("damage_radius_m", q.damage_radius_m);
   q.active_region_margin_radii = p.value("active_region_margin_radii", q.active_region_margin_radii);
   if (m.tier == Tier::sph) return;

@@ -86,6 +86,10 @@ struct SphParams {
   Softening softening = Softening::linear;  // crack_band only
   double fracture_energy_scale = 1.0;        // crack_band: G_f x this (a sensitivity study)
   double friction_coefficient = 0;  // Coulomb, sphere-target (the sphere spins); 0: frictionless
+  // kappa of the spheres' penalty contact with the particles, k = kappa m / dt^2
+  // (contact/penalty_contact.hpp): with k tied to the step, the answer moves
+  // with the step (docs/speed-accuracy/contact-stiffness.md).
+  double contact_stiffness = 0.2;
   double damage_radius_m = 0;       // SPH particles: non-local damage averaging radius; 0: local damage
   // Random aim points: each impact integrates only a box around its crater
   // grown by this many ODE contact radii (scene/active_region.hpp); < 0: the whole target.

@@ -94,6 +94,7 @@ TargetModel build_target_model(const CaseSpec& spec, const ScenePlan& plan, bool
   LoopOptions lo;
   lo.half_model = half;
   lo.contact.friction = sp.friction_coefficient;
+  lo.contact.particle_stiffness = sp.contact_stiffness;
   t.loop = std::make_unique<ExplicitLoop>(t.material, LoopBodies{t.particles.get(), t.mesh.get(), t.tie.get()}, lo);
   return t;
 }

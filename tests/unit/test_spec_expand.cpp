@@ -87,6 +87,18 @@ TEST_CASE("Every scene and time-step parameter enters the hash; defaults keep th
   CHECK(hash_with("settle_tolerance", 1e-4) != id);
   CHECK(hash_with("settle_rate_per_s", 3e7) != id);
   CHECK(hash_with("settle_tolerance", 1e-3) == id);
+  CHECK(hash_with("contact_stiffness", 0.8) != id);
+  CHECK(hash_with("contact_stiffness", 0.2) == id);  // the default, given or not
+  nlohmann::json stiffer = base;
+  stiffer["model"]["params"]["contact_stiffness"] = 0.8;
+  CHECK(expand_sweep(parse_sweep_spec(stiffer, cases_dir))[0].spec.model.sph.contact_stiffness == 0.8);
+  stiffer["model"]["params"]["contact_stiffness"] = 1.0;  // unstable at the step: refused
+  try {
+    parse_sweep_spec(stiffer, cases_dir);
+    FAIL("accepted contact_stiffness 1");
+  } catch (const InputError& e) {
+    CHECK(e.pointer() == "/model/params/contact_stiffness");
+  }
   auto hash_form = [&](const char* form) {
     nlohmann::json j = base;
     j["model"]["params"]["hourglass_form"] = form;
